@@ -3,7 +3,12 @@
 namespace fp::dispersions {
 
 double perturb(double nominal, double draw, Mode mode) {
-  return mode == Mode::relative ? nominal * (1.0 + draw) : nominal + draw;
+  switch (mode) {
+    case Mode::relative: return nominal * (1.0 + draw);
+    case Mode::value: return draw;
+    case Mode::absolute: break;
+  }
+  return nominal + draw;
 }
 
 AppliedDispersion apply(const Dispersion& dispersion, double nominal, std::uint64_t seed,

@@ -13,6 +13,7 @@ namespace fp::dispersions {
 enum class Mode {
   absolute,  ///< value = nominal + draw (the draw is an offset in the parameter's units)
   relative,  ///< value = nominal * (1 + draw) (the draw is a fraction: 0.02 means +2 %)
+  value,     ///< value = draw (the distribution is the parameter's own)
 };
 
 /// Applies `draw` to `nominal` according to `mode` (see Mode).

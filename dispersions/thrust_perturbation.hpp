@@ -9,7 +9,10 @@
 /// The stretch alone changes the total impulse by the factor `stretch`; an impulse-preserving
 /// stretch is obtained by dispersing scale = 1 / stretch, a choice left to the campaign. The
 /// noise is relative (dimensionless), e.g. a GaussMarkov profile with sigma = 0.005 for 0.5 %.
+/// The propellant loaded is not changed: the mass flow follows the thrust (F / (g0 Isp)), so an
+/// engine that burns more than it carries cuts off at depletion.
 #include "dispersions/noise_profile.hpp"
+#include "propulsion/motor.hpp"
 
 namespace fp::dispersions {
 
@@ -24,5 +27,11 @@ struct ThrustPerturbation {
   /// Multiplier of the nominal thrust at perturbed time t [s]: scale * (1 + noise.at(t)).
   double thrust_factor(double t) const { return scale * (1.0 + noise.at(t)); }
 };
+
+/// The perturbed curve, piecewise linear through the stretched knots of `nominal` and the noise
+/// grid points inside the burn; exact (F' above) at every knot. Thrust is clamped at 0 where the
+/// noise would make it negative.
+/// \throws std::invalid_argument for scale or stretch not finite and > 0.
+propulsion::ThrustCurve perturbed(const propulsion::ThrustCurve& nominal, const ThrustPerturbation& p);
 
 }  // namespace fp::dispersions

@@ -35,7 +35,9 @@ std::string journal_line(const RunRecord& r) {
   put(o, r.failure.hardover_azimuth);
   for (int i = 0; i < 3; ++i) put(o, r.failure.rate_impulse[i]);
   put(o, r.wall_time);
-  o << '\t' << r.steps << '\t' << r.rhs_evaluations << '\t' << r.impacts.size();
+  o << '\t' << r.steps << '\t' << r.rhs_evaluations << '\t' << r.dispersed.size();
+  for (double v : r.dispersed) put(o, v);
+  o << '\t' << r.impacts.size();
   for (const Impact& im : r.impacts) {
     o << "\tI\t" << static_cast<int>(im.body) << '\t' << im.body_id << '\t' << clean(im.body_name);
     for (double v : {im.t, im.latitude, im.longitude, im.r_g.x(), im.r_g.y(), im.r_g.z(), im.speed,
@@ -73,6 +75,9 @@ bool parse_journal_line(const std::string& line, RunRecord& r) {
     r.wall_time = num();
     r.steps = std::stoll(next());
     r.rhs_evaluations = std::stoll(next());
+    const std::size_t nd = std::stoull(next());
+    if (nd > 10000) return false;
+    for (std::size_t k = 0; k < nd; ++k) r.dispersed.push_back(num());
     const std::size_t n = std::stoull(next());
     for (std::size_t k = 0; k < n; ++k) {
       if (next() != "I") return false;

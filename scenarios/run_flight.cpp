@@ -27,18 +27,15 @@ Impact impact_of(const dynamics::Environment& env, double t, const dynamics::Sta
 
 }  // namespace
 
-CampaignContext campaign_context(const vehicle::PreparedLaunch& launch) {
+CampaignContext campaign_context(const vehicle::LaunchSpec& mission) {
   CampaignContext c;
-  c.environment = launch.environment;
-  c.vehicle = launch.vehicle;
-  c.pad = launch.pad;
-  c.flight = launch.flight;
-  c.flight.record_history = false;
-  c.altitude_breakpoints = launch.altitude_breakpoints;
+  c.mission = mission;
+  c.launch = vehicle::prepare_launch(mission);
+  c.integrator = c.launch.flight.integrator;
   return c;
 }
 
-RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run) {
+RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flight, double sample_interval) {
   RunRecord rec;
   rec.run = run;
   const auto start = std::chrono::steady_clock::now();
@@ -47,15 +44,31 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run) {
     rec.mode = sc.mode;
     rec.mode_name = ctx.failures.modes[static_cast<std::size_t>(sc.mode)].name;
     rec.failure = sc.failure;
-    std::shared_ptr<const vehicle::VehicleModel> model = ctx.vehicle;
-    if (sc.failure.kind != vehicle::Failure::Kind::none) {
-      vehicle::VehicleModel m = *ctx.vehicle;
+    vehicle::PreparedLaunch dispersed;
+    const vehicle::PreparedLaunch* launch = &ctx.launch;
+    if (!ctx.dispersions.empty()) {
+      DispersedMission dm = disperse(ctx.dispersions, ctx.mission, ctx.seed, run);
+      rec.dispersed = std::move(dm.values);
+      dm.spec.vehicle.failure = sc.failure;
+      dispersed = vehicle::prepare_launch(dm.spec, ctx.launch, ctx.mission);
+      launch = &dispersed;
+    } else if (sc.failure.kind != vehicle::Failure::Kind::none) {
+      dispersed = ctx.launch;
+      vehicle::VehicleModel m = *ctx.launch.vehicle;
       m.failure = sc.failure;
-      model = std::make_shared<const vehicle::VehicleModel>(std::move(m));
+      dispersed.vehicle = std::make_shared<const vehicle::VehicleModel>(std::move(m));
+      launch = &dispersed;
     }
-    const dynamics::Environment& env = *ctx.environment;
-    const vehicle::VehicleRunResult r =
-        vehicle::fly_vehicle(ctx.environment, model, ctx.pad, ctx.flight, ctx.altitude_breakpoints);
+    const std::shared_ptr<const vehicle::VehicleModel>& model = launch->vehicle;
+    const dynamics::Environment& env = *launch->environment;
+    vehicle::VehicleFlightSettings settings = launch->flight;
+    settings.integrator = ctx.integrator;
+    settings.record_history = flight != nullptr;
+    settings.sample_interval = sample_interval;
+    if (flight) flight->environment = launch->environment;
+    vehicle::VehicleRunResult local;
+    vehicle::VehicleRunResult& r = flight ? flight->vehicle : local;
+    r = vehicle::fly_vehicle(launch->environment, model, launch->pad, settings, launch->altitude_breakpoints);
     rec.status = r.status;
     rec.reason = r.reason;
     rec.steps = r.steps;
@@ -95,15 +108,18 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run) {
         body.mass_properties.inertia = Eigen::Matrix3d::Identity() * f.mass;  // no torques act
         body.reference_area = fc.area;
         body.drag = dynamics::DragCoefficient(fc.drag_coefficient);
-        const mission::Simulation sim{ctx.environment,
-                                      dynamics::BallisticSystem(ctx.environment, std::move(body)),
+        const mission::Simulation sim{launch->environment,
+                                      dynamics::BallisticSystem(launch->environment, std::move(body)),
                                       f.x,
-                                      r.final_time + 4 * ctx.flight.max_time,
-                                      ctx.flight.integrator,
-                                      ctx.flight.sample_interval,
-                                      ctx.altitude_breakpoints,
+                                      r.final_time + 4 * settings.max_time,
+                                      settings.integrator,
+                                      sample_interval,
+                                      launch->altitude_breakpoints,
                                       {}};
-        const mission::RunResult fr = mission::fly(sim, false, r.final_time);
+        mission::RunResult local_fragment;
+        mission::RunResult& fr = flight ? flight->fragments.emplace_back() : local_fragment;
+        fr = mission::fly(sim, flight != nullptr, r.final_time);
+        if (flight) flight->fragment_names.push_back(fc.name);
         rec.steps += fr.steps;
         rec.rhs_evaluations += fr.rhs_evaluations;
         if (fr.impacted) {

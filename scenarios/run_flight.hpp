@@ -1,24 +1,25 @@
 #pragma once
-/// One run of a campaign, without any I/O: sample its scenario, fly the vehicle with that
-/// failure, fly every dropped element and every fragment to impact, and return the impacts.
+/// One run of a campaign, without any I/O: draw its dispersed mission and its failure scenario,
+/// fly the vehicle with that failure, fly every dropped element and every fragment to impact,
+/// and return the impacts (and, for a replay, the whole flight).
 #include <string>
 #include <vector>
 
 #include "scenarios/failure_model.hpp"
 #include "scenarios/fragments.hpp"
+#include "scenarios/run_dispersions.hpp"
 #include "vehicle/launch_setup.hpp"
 
 namespace fp::scenarios {
 
 /// Everything a run needs that is shared read-only by all runs.
 struct CampaignContext {
-  std::shared_ptr<const dynamics::Environment> environment;
-  std::shared_ptr<const vehicle::VehicleModel> vehicle;  ///< nominal
-  vehicle::VehicleState pad;                              ///< nominal initial state
-  vehicle::VehicleFlightSettings flight;
-  mission::BreakpointBracket altitude_breakpoints;
+  vehicle::LaunchSpec mission;      ///< the nominal mission
+  vehicle::PreparedLaunch launch;   ///< the nominal, built once; runs share its models
+  propagation::Settings integrator; ///< of every flight of the campaign
   FailureModel failures;
   std::vector<FragmentClass> fragments;
+  DispersionSet dispersions;
   std::uint64_t seed = 1;
 };
 
@@ -45,15 +46,27 @@ struct RunRecord {
   propagation::Status status = propagation::Status::completed;
   std::string reason;
   std::string end;  ///< impact, orbit, breakup, end, or the failure status
+  std::vector<double> dispersed;  ///< the applied values, in DispersionSet::columns() order
   std::vector<Impact> impacts;
   std::int64_t steps = 0, rhs_evaluations = 0;
   double wall_time = 0.0;  ///< s
 };
 
-/// A context for a prepared launch (histories off); failures and fragments still to be set.
-CampaignContext campaign_context(const vehicle::PreparedLaunch& launch);
+/// A context for a nominal mission (its integrator); failures, fragments, dispersions to be set.
+CampaignContext campaign_context(const vehicle::LaunchSpec& mission);
 
-/// Flies run `run`. Never throws: a model exception is recorded as the run's status.
-RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run);
+/// The whole flight of a run, for a replay or a recorded history.
+struct RunFlight {
+  vehicle::VehicleRunResult vehicle;             ///< its history and every dropped element's flight
+  std::vector<mission::RunResult> fragments;     ///< in body-id order, after the elements
+  std::vector<std::string> fragment_names;       ///< their classes
+  std::shared_ptr<const dynamics::Environment> environment;  ///< the run's (dispersed) environment
+};
+
+/// Flies run `run`. Never throws: a model exception is recorded as the run's status. With
+/// `flight`, the whole flight is kept there, sampled every `sample_interval` seconds; the
+/// numbers are the same (the sampler only reads the dense output).
+RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flight = nullptr,
+                  double sample_interval = 1.0);
 
 }  // namespace fp::scenarios

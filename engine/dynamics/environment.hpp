@@ -21,6 +21,7 @@ struct Environment {
   gravity::Model gravity;
   atmosphere::Model atmosphere;
   atmosphere::WindProfile wind;
+  double density_scale = 1.0;   ///< multiplies the atmosphere model's density
   double terrain_height = 0.0;  ///< m above the ellipsoid, where ground impact is declared
   /// C_VI: the launch frame V (NED at the initial point, frozen in I at t = 0).
   Eigen::Matrix3d c_vi = Eigen::Matrix3d::Identity();

@@ -18,7 +18,7 @@ FlightConditions flight_conditions(const Environment& env, double t, const Eigen
   fc.geodetic = env.earth.to_geodetic(fc.r_g);
 
   const atmosphere::Sample air = atmosphere::sample(env.atmosphere, fc.geodetic.altitude);
-  fc.density = air.density;
+  fc.density = air.density * env.density_scale;
   fc.pressure = air.pressure;
   fc.temperature = air.temperature;
   fc.speed_of_sound = air.speed_of_sound;

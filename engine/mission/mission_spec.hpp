@@ -30,6 +30,9 @@ struct AtmosphereSpec {
   double surface_density = 1.225;  ///< kg/m^3 (exponential)
   double scale_height = 7200.0;    ///< m (exponential)
   double temperature = 288.15;     ///< K (exponential: isothermal)
+  /// Multiplier of the model's density (a dispersion of the day's atmosphere); pressure, and so
+  /// the thrust's back-pressure loss, and the speed of sound are unchanged.
+  double density_scale = 1.0;
 };
 
 struct WindPoint {

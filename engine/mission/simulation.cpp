@@ -76,6 +76,7 @@ std::shared_ptr<const dynamics::Environment> build_environment(const MissionSpec
   env->rotation = frames::EarthRotation(spec.epoch, e.rotation);
   env->gravity = make_gravity(e.gravity);
   env->atmosphere = make_atmosphere(e.atmosphere);
+  env->density_scale = e.atmosphere.density_scale;
   std::vector<atmosphere::WindPoint> wind;
   for (const WindPoint& w : e.wind) wind.push_back({w.altitude, w.east, w.north});
   env->wind = atmosphere::WindProfile(std::move(wind));

@@ -11,6 +11,6 @@ namespace fp::vehicle {
 /// Eqs. 2-36, 2-41 with the air-relative velocity).
 dynamics::Wrench aero_body_wrench(const AeroBody& body, const aero::CpOption& cp,
                                   const dynamics::FlightConditions& fc, const Eigen::Vector3d& cm,
-                                  bool powered);
+                                  bool powered, double drag_scale = 1.0);
 
 }  // namespace fp::vehicle

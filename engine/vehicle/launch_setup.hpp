@@ -19,4 +19,8 @@ struct PreparedLaunch {
 
 PreparedLaunch prepare_launch(const LaunchSpec& spec);
 
+/// The same, taking the gravity and atmosphere models from `models` (built once: the US76 table
+/// takes milliseconds) where the spec asks for the same ones, as the runs of a campaign do.
+PreparedLaunch prepare_launch(const LaunchSpec& spec, const PreparedLaunch& models, const LaunchSpec& models_spec);
+
 }  // namespace fp::vehicle

@@ -12,6 +12,9 @@ struct LaunchSpec {
   VehicleModel vehicle;
   earth::Geodetic site;          ///< rad, rad, m
   frames::EulerAngles attitude;  ///< initial 3-2-1 Euler angles from V (thesis: (0, 90 deg, 0))
+  /// rad/s in B: inertial body rates at liftoff (a liftoff disturbance; pad_state otherwise
+  /// starts the vehicle with zero inertial rate, neglecting the pad's 7.3e-5 rad/s).
+  Eigen::Vector3d body_rate = Eigen::Vector3d::Zero();
   double orbit_perigee_altitude = 100e3;  ///< m: a final burnout above it is an orbit
 };
 

@@ -63,6 +63,7 @@ struct VehicleModel {
   double max_gimbal_rate = 0.0;          ///< rad/s
   bool jet_damping = false;
   aero::CpOption cp;  ///< Barrowman, or the thesis's one calibre aft of the CM
+  double drag_scale = 1.0;  ///< multiplies every body's axial-force coefficient C_A (a dispersion)
   Failure failure;    ///< the off-nominal event of this flight, if any
   double pad_height = 0.0;  ///< m: station of the aft-most point (the vehicle stands on it)
 };

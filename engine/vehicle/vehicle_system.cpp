@@ -85,7 +85,7 @@ void VehicleSystem::evaluate(const VehicleState& x, double t, VehicleState& dxdt
     if (b < 0 || !mode.attached[e]) continue;
     const AeroBody& body = model.aero_bodies[static_cast<std::size_t>(b)];
     const bool powered = body.powering_motor >= 0 && mode.burning[static_cast<std::size_t>(body.powering_motor)];
-    const dynamics::Wrench a = aero_body_wrench(body, model.cp, fc, ms.cm, powered);
+    const dynamics::Wrench a = aero_body_wrench(body, model.cp, fc, ms.cm, powered, model.drag_scale);
     aero_b += a.force_i;  // body axes here
     torque_b += a.torque_b;
   }

@@ -36,12 +36,26 @@ check "campaign runs" "$fp run $camp --out $tmp/full.h5 --runs 40 --threads 2 --
 sleep 2; kill -9 "$(cat $tmp/pid)" 2>/dev/null || true; wait
 check "a second start without --resume refuses to overwrite" "! $fp run $camp --out $tmp/cut.h5 --runs 40 --quiet 2>/dev/null"
 check "--resume completes the killed campaign" "$fp run $camp --out $tmp/cut.h5 --runs 40 --threads 1 --resume --quiet > /dev/null"
-for d in /impacts/position_g /impacts/body_name /runs/end /runs/failure_time; do
-  check "resumed = uninterrupted: $d" "diff <(h5dump -d $d -y $tmp/full.h5 | tail -n +2) <(h5dump -d $d -y $tmp/cut.h5 | tail -n +2) > /dev/null"
+same() { diff <(h5dump -d "$1" -y "$2" | tail -n +2) <(h5dump -d "$1" -y "$3" | tail -n +2) > /dev/null; }
+for d in /impacts/position_g /impacts/body_name /runs/end /runs/failure_time /runs/dispersed; do
+  check "resumed = uninterrupted: $d" "same $d $tmp/full.h5 $tmp/cut.h5"
 done
+# Shards merged = one campaign; merge refuses another campaign's shard and a run twice.
+check "two shards run" "$fp run $camp --out $tmp/s0.h5 --runs 40 --shard 0/2 --quiet > /dev/null && $fp run $camp --out $tmp/s1.h5 --runs 40 --shard 1/2 --quiet > /dev/null"
+check "merge joins the shards" "$fp merge $tmp/m.h5 $tmp/s1.h5 $tmp/s0.h5 > /dev/null"
+for d in /impacts/position_g /impacts/time /impacts/body_name /runs/run /runs/end /runs/failure_time /runs/dispersed /runs/rate_impulse; do
+  check "merged shards = one campaign: $d" "same $d $tmp/full.h5 $tmp/m.h5"
+done
+check "merge refuses another campaign" "$fp run $camp --out $tmp/other.h5 --runs 40 --shard 1/2 --set campaign.seed=3 --quiet > /dev/null && ! $fp merge $tmp/x.h5 $tmp/s0.h5 $tmp/other.h5 2> $tmp/err.txt && grep -q 'another campaign' $tmp/err.txt"
+check "merge refuses a run twice" "! $fp merge $tmp/x.h5 $tmp/s0.h5 $tmp/s0.h5 2> $tmp/err.txt && grep -q 'is in both' $tmp/err.txt"
+# Replay: a run re-flown from the results file reproduces its recorded impacts exactly.
+replay_all() { for i in "$@"; do $fp replay $tmp/full.h5 "$i" --out $tmp/r.h5 > /dev/null || return 1; done; }
+check "replay reproduces every run exactly" "replay_all $(seq -s ' ' 0 39)"
+check "replay writes the whole flight" "h5ls -r $tmp/r.h5 > $tmp/ls.txt && grep -q '/vehicle/body_rate' $tmp/ls.txt && grep -q '/timeline/name' $tmp/ls.txt && grep -q '/replay' $tmp/ls.txt"
+check "replay of a run the file does not hold fails cleanly" "! $fp replay $tmp/full.h5 999 --out $tmp/r.h5 2> $tmp/err.txt && grep -q 'no run 999' $tmp/err.txt"
 sed 's/kind: tvc_hardover/kind: tvc_hardower/' $camp > $tmp/badcamp.yaml
 sed -i "s|mission: delta2-ascent.yaml|mission: $src/configs/delta2-ascent.yaml|" $tmp/badcamp.yaml
 check "an invalid campaign is rejected before any run" "! $fp run $tmp/badcamp.yaml --out $tmp/bad.h5 2> $tmp/err.txt && grep -q 'badcamp.yaml:.*kind: expected one of' $tmp/err.txt && [ ! -e $tmp/bad.h5.journal ]"
-check "campaign results hold the spec" "h5dump -a /spec/campaign_yaml $tmp/full.h5 | grep -q delta2-failures"
+check "campaign results hold the spec" "h5dump -a /spec/campaign_yaml $tmp/full.h5 > $tmp/spec.txt && grep -q delta2-failures $tmp/spec.txt"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

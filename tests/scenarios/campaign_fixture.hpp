@@ -19,8 +19,8 @@ inline scenarios::FailureMode make_mode(const std::string& name, vehicle::Failur
 
 inline scenarios::CampaignContext ascent_context(const scenarios::FailureModel& failures,
                                                  std::vector<scenarios::FragmentClass> fragments, std::uint64_t seed) {
-  static const vehicle::PreparedLaunch launch = vehicle::prepare_launch(load_launch("delta2-ascent.yaml").spec);
-  scenarios::CampaignContext c = scenarios::campaign_context(launch);
+  static const scenarios::CampaignContext nominal = scenarios::campaign_context(load_launch("delta2-ascent.yaml").spec);
+  scenarios::CampaignContext c = nominal;
   c.failures = failures;
   c.fragments = std::move(fragments);
   c.seed = seed;

@@ -95,7 +95,7 @@ TEST_CASE("a run is a pure function of (seed, run): bit-identical when flown aga
 
 TEST_CASE("a run that fails is recorded with its status, the campaign goes on") {
   auto ctx = context(only(K::tumble, 30.0, 30.0));
-  ctx.flight.integrator.max_steps = 10;  // forces a step-limit failure
+  ctx.integrator.max_steps = 10;  // forces a step-limit failure
   const auto rec = scenarios::fly_run(ctx, 1);
   CHECK(rec.status == propagation::Status::step_limit);
   CHECK_FALSE(rec.reason.empty());

@@ -8,4 +8,6 @@ int simulate(const std::vector<std::string>& args);
 int validate(const std::vector<std::string>& args);
 int gravity(const std::vector<std::string>& args);
 int run(const std::vector<std::string>& args);
+int replay(const std::vector<std::string>& args);
+int merge(const std::vector<std::string>& args);
 }  // namespace fp::cli

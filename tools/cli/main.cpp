@@ -1,4 +1,4 @@
-/// footprint: the command-line tool. Subcommands: simulate, validate, gravity.
+/// footprint: the command-line tool. Subcommands: simulate, validate, gravity, run, replay, merge.
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -17,7 +17,9 @@ void usage(std::ostream& o) {
        "  validate CONFIG [--set key.path=value ...]                  check a config\n"
        "  gravity --model builtin|PATH --degree N [--order M]         gravity at ECEF points\n"
        "  run CAMPAIGN.yaml --out RESULTS.h5 [--runs N] [--threads N] [--shard k/N] [--resume]\n"
-       "                                                              a Monte Carlo campaign\n\n"
+       "                                                              a Monte Carlo campaign\n"
+       "  replay RESULTS.h5 RUN_ID --out RUN.h5                       re-fly one run, full history\n"
+       "  merge OUT.h5 SHARD.h5 ...                                   join the shards of a campaign\n\n"
        "`footprint COMMAND --help` describes each command.\n";
 }
 
@@ -39,6 +41,8 @@ int main(int argc, char** argv) {
     if (cmd == "validate") return fp::cli::validate(args);
     if (cmd == "gravity") return fp::cli::gravity(args);
     if (cmd == "run") return fp::cli::run(args);
+    if (cmd == "replay") return fp::cli::replay(args);
+    if (cmd == "merge") return fp::cli::merge(args);
     std::cerr << "footprint: unknown command '" << cmd << "'\n\n";
     usage(std::cerr);
     return 2;

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/campaign_setup.hpp"
 #include "cli/commands.hpp"
 #include "config/campaign_config.hpp"
 #include "output/campaign_file.hpp"
@@ -100,11 +101,7 @@ int run(const std::vector<std::string>& args) {
     std::ofstream(journal_path) << "H\t" << key << "\n";
   }
 
-  scenarios::CampaignContext ctx = scenarios::campaign_context(vehicle::prepare_launch(spec.mission));
-  ctx.flight.integrator = spec.integrator;
-  ctx.failures = spec.failures;
-  ctx.fragments = spec.fragments;
-  ctx.seed = spec.seed;
+  const scenarios::CampaignContext ctx = campaign_context(spec);
 
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
@@ -125,7 +122,7 @@ int run(const std::vector<std::string>& args) {
   if (!quiet) std::fprintf(stderr, "\n");
   const auto records = scenarios::read_journal(journal_path);
   output::CampaignHeader h{spec.name, doc.text, spec.mission_document.text, spec.mission_path,
-                           spec.seed, spec.runs, ro.shard, ro.shard_count};
+                           spec.seed, spec.runs, ro.shard, ro.shard_count, spec.dispersions.columns()};
   output::write_campaign(out, h, records);
   const double rate = summary.progress.elapsed > 0 ? summary.progress.done / summary.progress.elapsed : 0.0;
   std::printf("%s: %zu runs in the results (%llu flown now in %.1f s, %.1f runs/s, %.0f steps and %.0f RHS evaluations per run)\n",

@@ -1,8 +1,10 @@
 #include "config/campaign_config.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <numbers>
 
+#include "config/dispersion_config.hpp"
 #include "config/launch_config.hpp"
 #include "config/sections.hpp"
 
@@ -11,29 +13,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 using K = vehicle::Failure::Kind;
-
-dispersions::Distribution read_distribution(MapReader m, double scale) {
-  try {
-    if (m.has("uniform")) {
-      const auto v = m.numbers("uniform", 2);
-      m.finish();
-      return dispersions::Uniform(v[0] * scale, v[1] * scale);
-    }
-    if (m.has("normal")) {
-      const auto v = m.numbers("normal", 2);
-      m.finish();
-      return dispersions::Normal(v[0] * scale, v[1] * scale);
-    }
-    if (m.has("triangular")) {
-      const auto v = m.numbers("triangular", 3);
-      m.finish();
-      return dispersions::Triangular(v[0] * scale, v[1] * scale, v[2] * scale);
-    }
-  } catch (const std::invalid_argument& e) {
-    m.fail_here(e.what());
-  }
-  m.fail_here("expected a distribution: {uniform: [a, b]}, {normal: [mean, sigma]} or {triangular: [a, mode, b]}");
-}
 
 scenarios::FailureTime read_time(MapReader m) {
   scenarios::FailureTime t;
@@ -109,16 +88,18 @@ scenarios::FailureMode read_mode(const MapReader& parent, YAML::Node n, const st
 
 }  // namespace
 
-CampaignSpec load_campaign(const std::string& path, const std::vector<std::string>& overrides, Document* document) {
-  const std::string dir = directory_of(path);
-  MapReader root = open_document(read_text(path), path, dir, overrides, document);
+namespace {
+
+/// The campaign in `root`; `base` reads its mission (from the file it names, or as recorded).
+CampaignSpec read_campaign(MapReader& root, const std::string& path, const std::string& dir,
+                           const std::function<AnySpec(const std::string& mission_path, Document*)>& base_mission) {
   MapReader m = root.map("campaign");
   CampaignSpec c;
   c.name = m.string_or("name", std::filesystem::path(path).stem().string());
   std::filesystem::path mp(m.string("mission"));
   if (mp.is_relative()) mp = std::filesystem::path(dir) / mp;
   c.mission_path = mp.lexically_normal().string();
-  const AnySpec base = load_any(c.mission_path, {}, &c.mission_document);
+  const AnySpec base = base_mission(c.mission_path, &c.mission_document);
   if (!std::holds_alternative<vehicle::LaunchSpec>(base)) m.fail("mission", "the base mission must be a launch (a vehicle section)");
   c.mission = std::get<vehicle::LaunchSpec>(base);
   c.runs = static_cast<std::uint64_t>(m.integer("runs", 1, 100'000'000));
@@ -145,6 +126,7 @@ CampaignSpec load_campaign(const std::string& path, const std::vector<std::strin
       c.fragments.push_back(fc);
     });
   }
+  c.dispersions = read_dispersions(m, c.mission_document, c.mission);
   bool breakup = false;
   for (const auto& mode : c.failures.modes) breakup = breakup || mode.kind == K::breakup;
   if (breakup) {
@@ -157,6 +139,23 @@ CampaignSpec load_campaign(const std::string& path, const std::vector<std::strin
   m.finish();
   root.finish();
   return c;
+}
+
+}  // namespace
+
+CampaignSpec load_campaign(const std::string& path, const std::vector<std::string>& overrides, Document* document) {
+  const std::string dir = directory_of(path);
+  MapReader root = open_document(read_text(path), path, dir, overrides, document);
+  return read_campaign(root, path, dir, [](const std::string& mission, Document* d) { return load_any(mission, {}, d); });
+}
+
+CampaignSpec recorded_campaign(const std::string& campaign_text, const std::string& label,
+                               const std::string& mission_text, const std::string& mission_path) {
+  MapReader root = open_document(campaign_text, label, ".", {}, nullptr);
+  return read_campaign(root, label, ".", [&](const std::string&, Document* d) -> AnySpec {
+    vehicle::LaunchSpec spec = parse_launch(mission_text, mission_path, directory_of(mission_path), {}, d);
+    return spec;
+  });
 }
 
 }  // namespace fp::config

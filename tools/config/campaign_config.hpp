@@ -7,6 +7,7 @@
 #include "config/mission_config.hpp"
 #include "scenarios/failure_model.hpp"
 #include "scenarios/fragments.hpp"
+#include "scenarios/run_dispersions.hpp"
 #include "vehicle/launch_spec.hpp"
 
 namespace fp::config {
@@ -24,9 +25,15 @@ struct CampaignSpec {
   propagation::Settings integrator;
   scenarios::FailureModel failures;
   std::vector<scenarios::FragmentClass> fragments;
+  scenarios::DispersionSet dispersions;
 };
 
 CampaignSpec load_campaign(const std::string& path, const std::vector<std::string>& overrides = {},
                            Document* document = nullptr);
+
+/// A campaign as recorded in a results file: its text (after --set) and its base mission's text
+/// and path (for relative paths inside it, e.g. a gravity file), whatever the files say now.
+CampaignSpec recorded_campaign(const std::string& campaign_text, const std::string& label,
+                               const std::string& mission_text, const std::string& mission_path);
 
 }  // namespace fp::config

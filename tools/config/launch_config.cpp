@@ -35,6 +35,14 @@ void read_pad(MapReader m, vehicle::LaunchSpec& spec) {
   } else {
     spec.attitude.pitch = 90.0 * kDeg;
   }
+  if (auto r = m.optional_map("body_rate_dps")) {
+    for (int i = 0; i < 3; ++i)
+      spec.body_rate[i] = r->number_or(i == 0 ? "p" : i == 1 ? "q" : "r", 0.0, Range::closed(-360.0, 360.0)) * kDeg;
+    r->finish();
+  }
+  // Lift-off later in the launch window: the Earth has turned further under the J2000 frame.
+  const double offset = m.number_or("window_offset", 0.0, Range::closed(-86400.0, 86400.0));
+  if (offset != 0.0) spec.mission.epoch = time::add_seconds(spec.mission.epoch, offset);
   spec.orbit_perigee_altitude = m.number_or("orbit_perigee_altitude", 100e3, Range::positive());
   m.finish();
 }
@@ -77,7 +85,7 @@ void read_tvc(std::optional<MapReader> om, vehicle::VehicleModel& v) {
 
 /// Reads one `elements` entry, expanding a ring of strap-ons into `count` elements.
 void read_element(const MapReader& parent, YAML::Node node, const std::string& path,
-                  vehicle::VehicleModel& v, double& aft_station) {
+                  vehicle::VehicleModel& v, double& aft_station, bool dispersed) {
   MapReader m = parent.reader(node, path);
   const std::string name = m.string("name");
   const int count = static_cast<int>(m.integer_or("count", 1, 1, 12));
@@ -98,7 +106,7 @@ void read_element(const MapReader& parent, YAML::Node node, const std::string& p
     if (m.has("motor")) {
       if (v.motors.size() >= static_cast<std::size_t>(vehicle::kMaxTanks))
         m.fail("motor", "at most " + std::to_string(vehicle::kMaxTanks) + " motors");
-      motor = read_motor(m.map("motor"), ename, ring ? 0.0 : station);
+      motor = read_motor(m.map("motor"), ename, ring ? 0.0 : station, dispersed);
       propellant = motor->propellant_mass;
     }
     mass::Placement placement{ring ? station : 0.0, radius, angle};
@@ -173,10 +181,11 @@ void read_element(const MapReader& parent, YAML::Node node, const std::string& p
 }  // namespace
 
 vehicle::LaunchSpec parse_launch(const std::string& text, const std::string& file, const std::string& dir,
-                                 const std::vector<std::string>& overrides, Document* document) {
+                                 const std::vector<std::string>& overrides, Document* document,
+                                 const ParseOptions& options) {
   MapReader m = open_document(text, file, dir, overrides, document);
   vehicle::LaunchSpec spec;
-  read_common_sections(m, spec.mission, dir);
+  read_common_sections(m, spec.mission, dir, options);
   read_pad(m.map("launch"), spec);
   MapReader v = m.map("vehicle");
   spec.vehicle.name = v.string_or("name", spec.mission.name);
@@ -184,10 +193,11 @@ vehicle::LaunchSpec parse_launch(const std::string& text, const std::string& fil
   spec.vehicle.cp.method = v.choice("cp_method", {"barrowman", "one_calibre"}, "barrowman") == "one_calibre"
                                ? aero::CpMethod::one_calibre
                                : aero::CpMethod::barrowman;
+  spec.vehicle.drag_scale = v.number_or("drag_scale", 1.0, Range{0.0, 10.0, true, false});
   read_guidance(v.optional_map("guidance"), spec.vehicle);
   read_tvc(v.optional_map("tvc"), spec.vehicle);
   double aft = 0.0;
-  v.sequence("elements", [&](YAML::Node n, const std::string& path) { read_element(v, n, path, spec.vehicle, aft); });
+  v.sequence("elements", [&](YAML::Node n, const std::string& path) { read_element(v, n, path, spec.vehicle, aft, options.dispersed); });
   if (spec.vehicle.elements.empty()) v.fail("elements", "a vehicle needs at least one element");
   spec.vehicle.pad_height = v.number_or("pad_station", aft, Range::positive());
   const bool steered = spec.vehicle.guidance.mode != control::AttitudeProgramme::Mode::none;

@@ -13,7 +13,7 @@ namespace fp::config {
 
 vehicle::LaunchSpec parse_launch(const std::string& yaml_text, const std::string& file,
                                  const std::string& dir, const std::vector<std::string>& overrides = {},
-                                 Document* document = nullptr);
+                                 Document* document = nullptr, const ParseOptions& options = {});
 
 /// Either kind of mission file: a launch if it has a `vehicle` section, else a ballistic body.
 using AnySpec = std::variant<mission::MissionSpec, vehicle::LaunchSpec>;

@@ -20,7 +20,7 @@ using mission::AtmosphereSpec;
 using mission::EnvironmentSpec;
 using mission::GravitySpec;
 
-GravitySpec read_gravity(MapReader m, const std::string& dir) {
+GravitySpec read_gravity(MapReader m, const std::string& dir, const ParseOptions& options) {
   GravitySpec g;
   const std::string model = m.choice("model", {"point_mass", "zonal", "spherical_harmonics"}, "zonal");
   if (model == "point_mass") {
@@ -38,8 +38,10 @@ GravitySpec read_gravity(MapReader m, const std::string& dir) {
     g.degree = static_cast<int>(m.integer("degree", 2, 360));
     g.order = static_cast<int>(m.integer_or("order", g.degree, 0, g.degree));
     try {
-      g.coefficients = std::make_shared<const gravity::Coefficients>(
-          gravity::read_coefficient_file(g.file, g.degree));
+      if (options.gravity && options.gravity_file == g.file && options.gravity->degree >= g.degree)
+        g.coefficients = options.gravity;
+      else
+        g.coefficients = std::make_shared<const gravity::Coefficients>(gravity::read_coefficient_file(g.file, g.degree));
     } catch (const gravity::CoefficientFileError& e) {
       m.fail("degree", e.what());
     }
@@ -62,11 +64,13 @@ AtmosphereSpec read_atmosphere(MapReader m) {
     a.scale_height = m.number_or("scale_height", a.scale_height, Range::positive());
     a.temperature = m.number_or("temperature", a.temperature, Range::positive());
   }
+  if (a.kind != AtmosphereSpec::Kind::none)
+    a.density_scale = m.number_or("density_scale", 1.0, Range{0.0, 10.0, true, false});
   m.finish();
   return a;
 }
 
-EnvironmentSpec read_environment(std::optional<MapReader> om, const std::string& dir) {
+EnvironmentSpec read_environment(std::optional<MapReader> om, const std::string& dir, const ParseOptions& options) {
   EnvironmentSpec e;
   if (!om) return e;
   MapReader& m = *om;
@@ -76,7 +80,7 @@ EnvironmentSpec read_environment(std::optional<MapReader> om, const std::string&
     e.sphere_radius = m.number_or("sphere_radius", e.sphere_radius, Range::closed(1e6, 1e8));
   e.rotation = m.boolean_or("rotation", true);
   e.ut1_minus_utc = m.number_or("ut1_minus_utc", 0.0, Range::closed(-1.0, 1.0));
-  if (auto g = m.optional_map("gravity")) e.gravity = read_gravity(std::move(*g), dir);
+  if (auto g = m.optional_map("gravity")) e.gravity = read_gravity(std::move(*g), dir, options);
   if (auto a = m.optional_map("atmosphere")) e.atmosphere = read_atmosphere(std::move(*a));
   e.terrain_height = m.number_or("terrain_height", 0.0, Range::closed(-500.0, 9000.0));
   if (m.has("wind")) {
@@ -207,7 +211,7 @@ MapReader open_document(const std::string& text, const std::string& file, const 
     throw ConfigError({file, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg);
   }
   if (!root || root.IsNull()) throw ConfigError({file, 1, 1}, "", "the file is empty; expected a mission map");
-  apply_overrides(root, overrides);
+  const std::vector<std::string> paths = apply_overrides(root, overrides);
   if (document) {
     document->file = file;
     document->directory = dir;
@@ -220,14 +224,13 @@ MapReader open_document(const std::string& text, const std::string& file, const 
       document->text = std::string(out.c_str()) + "\n";
     }
   }
-  auto overridden = std::make_shared<std::set<std::string>>();
-  for (const std::string& o : overrides) overridden->insert(o.substr(0, o.find('=')));
+  auto overridden = std::make_shared<std::set<std::string>>(paths.begin(), paths.end());
   return MapReader(root, "", file, overridden);
 }
 
-void read_common_sections(MapReader& m, mission::MissionSpec& spec, const std::string& dir) {
+void read_common_sections(MapReader& m, mission::MissionSpec& spec, const std::string& dir, const ParseOptions& options) {
   spec.name = m.string_or("name", std::filesystem::path(m.file()).stem().string());
-  spec.environment = read_environment(m.optional_map("environment"), dir);
+  spec.environment = read_environment(m.optional_map("environment"), dir, options);
   try {
     spec.epoch = time::parse_utc(m.string("epoch"), spec.environment.ut1_minus_utc);
   } catch (const time::EpochError& e) {
@@ -259,7 +262,7 @@ mission::MissionSpec parse_mission(const std::string& text, const std::string& f
                                    Document* document) {
   MapReader m = open_document(text, file, dir, overrides, document);
   mission::MissionSpec spec;
-  read_common_sections(m, spec, dir);
+  read_common_sections(m, spec, dir, {});
   spec.initial = read_initial(m.map("initial_state"));
   spec.body = read_body(m.map("body"));
   m.finish();

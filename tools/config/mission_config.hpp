@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
 #include "mission/mission_spec.hpp"
 
 namespace fp::config {
@@ -14,6 +16,18 @@ struct Document {
   std::string directory;   ///< for resolving relative paths in the config
   std::string text;        ///< the YAML actually used (after --set), for the output file
   std::vector<std::string> overrides;  ///< the --set arguments, in order
+};
+
+/// How a document is read.
+struct ParseOptions {
+  /// Coefficients already read: a gravity file with the same path and at least this degree is
+  /// not read again (the runs of a campaign re-read their dispersed mission).
+  std::shared_ptr<const gravity::Coefficients> gravity;
+  std::string gravity_file;  ///< the file `gravity` was read from
+  /// A dispersed copy of a validated mission: the design plausibility checks of the nominal
+  /// (e.g. a tank holding what its burn needs) do not apply; a dispersed run that burns more
+  /// than it carries simply depletes. Hard validity checks (positive masses ...) still do.
+  bool dispersed = false;
 };
 
 /// Reads a mission file, applies `key.path=value` overrides and validates everything.

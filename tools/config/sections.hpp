@@ -13,7 +13,7 @@ namespace fp::config {
 MapReader open_document(const std::string& text, const std::string& file, const std::string& dir,
                         const std::vector<std::string>& overrides, Document* document);
 /// Reads name, environment, epoch, integrator, output and max_time into spec.
-void read_common_sections(MapReader& m, mission::MissionSpec& spec, const std::string& dir);
+void read_common_sections(MapReader& m, mission::MissionSpec& spec, const std::string& dir, const ParseOptions& options);
 /// An `integrator` section; absent keys keep `defaults`.
 propagation::Settings read_integrator(std::optional<MapReader> m, const propagation::Settings& defaults);
 /// Whole file as text, or ConfigError if it cannot be read.

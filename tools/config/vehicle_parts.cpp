@@ -138,7 +138,7 @@ mass::StrapOnGeometry read_strap_on(MapReader m, double propellant_mass) {
   return g;
 }
 
-MotorSettings read_motor(MapReader m, const std::string& name, double station) {
+MotorSettings read_motor(MapReader m, const std::string& name, double station, bool dispersed) {
   MotorSettings s;
   s.spec.name = m.string_or("name", name);
   s.spec.isp_vacuum = m.number("isp", Range{50.0, 1000.0});
@@ -170,10 +170,10 @@ MotorSettings read_motor(MapReader m, const std::string& name, double station) {
   const double needed = s.spec.vacuum_thrust.impulse(burn_end) / (s.spec.isp_vacuum * propulsion::kG0);
   s.propellant_mass = m.number_or("propellant_mass", needed, Range::positive());
   // The burn must fit the tank (m_prop = T t_burn / (Isp g0), DESIGN.md section 4).
-  if (s.propellant_mass < needed * (1.0 - 1e-6))
+  if (!dispersed && s.propellant_mass < needed * (1.0 - 1e-6))
     m.fail("propellant_mass", "the burn needs " + std::to_string(needed) + " kg of propellant at this Isp; the tank holds " +
                                   std::to_string(s.propellant_mass) + " kg");
-  if (s.propellant_mass > needed * 1.5 && std::isinf(s.cutoff_time))
+  if (!dispersed && s.propellant_mass > needed * 1.5 && std::isinf(s.cutoff_time))
     m.fail("propellant_mass", "holds more than 1.5 times what the thrust curve burns (" + std::to_string(needed) +
                                   " kg): extend the curve or give cutoff_time");
   m.finish();

@@ -27,7 +27,8 @@ struct MotorSettings {
   bool gimballed = false;
   double nozzle_station = 0.0;  ///< absolute station of the nozzle exit
 };
-MotorSettings read_motor(MapReader m, const std::string& name, double station);
+/// `dispersed`: skip the tank-versus-burn plausibility checks (see ParseOptions).
+MotorSettings read_motor(MapReader m, const std::string& name, double station, bool dispersed = false);
 
 /// An aerodynamic body (`aero:` map) with its nose at `station`.
 aero::BodyShape read_aero_shape(MapReader m, double station, double nozzle_exit_area);

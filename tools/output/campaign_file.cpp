@@ -41,7 +41,7 @@ void write_campaign(const std::string& path, const CampaignHeader& h,
     write_attribute(spec, "mission_yaml", h.mission_yaml);
     write_attribute(spec, "mission_path", h.mission_path);
 
-    std::vector<double> run, mode, ftime, frac, az, rate, steps, rhs, wall;
+    std::vector<double> run, mode, ftime, frac, az, rate, steps, rhs, wall, dispersed;
     std::vector<std::string> mode_name, kind, status, end, reason;
     std::vector<double> irun, ibody_id, it, ilat, ilon, ipos, ispeed, ifpa, imass, ike, ibeta;
     std::vector<std::string> ibody, iname;
@@ -60,6 +60,10 @@ void write_campaign(const std::string& path, const CampaignHeader& h,
       steps.push_back(static_cast<double>(r.steps));
       rhs.push_back(static_cast<double>(r.rhs_evaluations));
       wall.push_back(r.wall_time);
+      if (r.dispersed.size() != h.dispersed_columns.size())
+        throw std::runtime_error("run " + std::to_string(id) + " has " + std::to_string(r.dispersed.size()) +
+                                 " dispersed values, the campaign " + std::to_string(h.dispersed_columns.size()));
+      dispersed.insert(dispersed.end(), r.dispersed.begin(), r.dispersed.end());
       for (const auto& im : r.impacts) {
         irun.push_back(static_cast<double>(id));
         ibody.push_back(body_name(im.body));
@@ -92,6 +96,12 @@ void write_campaign(const std::string& path, const CampaignHeader& h,
     write_matrix(g, "steps", steps, n, 1, "1", "accepted steps, all bodies");
     write_matrix(g, "rhs_evaluations", rhs, n, 1, "1", "right-hand-side evaluations, all bodies");
     write_matrix(g, "wall_time", wall, n, 1, "s", "wall time of the run (not reproducible)");
+    if (!h.dispersed_columns.empty()) {
+      write_matrix(g, "dispersed", dispersed, n, h.dispersed_columns.size(), "as named",
+                   "the value applied to each dispersed parameter (columns: dispersed_columns; a key path in the "
+                   "base mission file's units, thrust.<motor>.scale/.stretch factors, wind.scale, wind.rotation in rad)");
+      write_strings(g, "dispersed_columns", h.dispersed_columns, "names of the columns of dispersed");
+    }
     H5::Group ig = f.createGroup("/impacts");
     write_matrix(ig, "run", irun, m, 1, "1", "run id");
     write_strings(ig, "body", ibody, "vehicle, element (a jettisoned stage) or fragment");

@@ -6,7 +6,8 @@
 ///   /spec        attributes campaign_yaml, mission_yaml (the base mission), mission_path
 ///   /runs        run, mode, mode_name, failure_kind, failure_time, thrust_fraction,
 ///                hardover_azimuth, rate_impulse, status, end, reason, steps, rhs_evaluations,
-///                wall_time
+///                wall_time; dispersed (runs x columns) and dispersed_columns if the campaign
+///                disperses anything
 ///   /impacts     run, body, body_id, body_name, time, latitude, longitude, position_g, speed,
 ///                flight_path_angle, mass, kinetic_energy, ballistic_coefficient
 #include <map>
@@ -19,6 +20,7 @@ namespace fp::output {
 struct CampaignHeader {
   std::string name, campaign_yaml, mission_yaml, mission_path;
   std::uint64_t seed = 0, runs = 0, shard = 0, shard_count = 1;
+  std::vector<std::string> dispersed_columns;  ///< scenarios::DispersionSet::columns()
 };
 
 void write_campaign(const std::string& path, const CampaignHeader& header,

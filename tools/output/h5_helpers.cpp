@@ -1,5 +1,8 @@
 #include "output/h5_helpers.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "output/version.hpp"
 
 namespace fp::output {
@@ -28,6 +31,46 @@ void write_flight_header(H5::H5File& f, const FlightFileHeader& h) {
   write_attribute(cfg, "overrides", h.overrides);
 }
 
+std::vector<double> read_matrix(const H5::Group& g, const std::string& name, std::size_t& rows, std::size_t& cols) {
+  const H5::DataSet d = g.openDataSet(name);
+  const H5::DataSpace s = d.getSpace();
+  hsize_t dims[2] = {0, 1};
+  if (s.getSimpleExtentNdims() > 2) throw std::runtime_error(name + ": expected a 1-D or 2-D dataset");
+  s.getSimpleExtentDims(dims);
+  rows = dims[0];
+  cols = s.getSimpleExtentNdims() == 2 ? dims[1] : 1;
+  std::vector<double> out(rows * cols);
+  if (!out.empty()) d.read(out.data(), H5::PredType::NATIVE_DOUBLE);
+  return out;
+}
+
+std::vector<std::string> read_strings(const H5::Group& g, const std::string& name) {
+  const H5::DataSet d = g.openDataSet(name);
+  hsize_t n = 0;
+  d.getSpace().getSimpleExtentDims(&n);
+  std::vector<char*> p(n, nullptr);
+  const H5::StrType st(H5::PredType::C_S1, H5T_VARIABLE);
+  if (n > 0) d.read(p.data(), st);
+  std::vector<std::string> out;
+  for (char* c : p) out.emplace_back(c ? c : "");
+  if (n > 0) H5::DataSet::vlenReclaim(p.data(), st, d.getSpace());
+  return out;
+}
+
+std::string read_string_attribute(const H5::H5Object& o, const std::string& name) {
+  const H5::Attribute a = o.openAttribute(name);
+  std::string v;
+  a.read(a.getStrType(), v);
+  return v;
+}
+
+double read_number_attribute(const H5::H5Object& o, const std::string& name) {
+  const H5::Attribute a = o.openAttribute(name);
+  double v = 0;
+  a.read(H5::PredType::NATIVE_DOUBLE, &v);
+  return v;
+}
+
 void write_strings(H5::Group& g, const std::string& name, const std::vector<std::string>& values,
                    const std::string& description) {
   std::vector<const char*> p;
@@ -45,7 +88,16 @@ void write_matrix(H5::Group& g, const std::string& name, const std::vector<doubl
                   const std::string& description) {
   const hsize_t dims[2] = {rows, cols};
   H5::DataSpace space(cols == 1 ? 1 : 2, dims);
-  H5::DataSet d = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
+  // Large tables (histories, impacts of big campaigns) are chunked and compressed: shuffle +
+  // deflate level 4 typically halves them.
+  H5::DSetCreatPropList props;
+  if (rows * cols >= 4096) {
+    const hsize_t chunk[2] = {std::max<hsize_t>(1, std::min<hsize_t>(rows, 65536 / cols)), cols};
+    props.setChunk(cols == 1 ? 1 : 2, chunk);
+    props.setShuffle();
+    props.setDeflate(4);
+  }
+  H5::DataSet d = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space, props);
   if (rows > 0) d.write(data.data(), H5::PredType::NATIVE_DOUBLE);
   write_attribute(d, "units", units);
   write_attribute(d, "description", description);

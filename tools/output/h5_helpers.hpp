@@ -9,7 +9,7 @@
 namespace fp::output {
 
 /// Writes rows x cols doubles (row-major) as a dataset with attributes `units` and
-/// `description`; cols == 1 writes a 1-D dataset.
+/// `description`; cols == 1 writes a 1-D dataset. From 4096 values up: chunked, compressed.
 void write_matrix(H5::Group& g, const std::string& name, const std::vector<double>& data,
                   std::size_t rows, std::size_t cols, const std::string& units,
                   const std::string& description);
@@ -26,5 +26,11 @@ void write_flight_header(H5::H5File& f, const FlightFileHeader& h);
 /// A variable-length string attribute on a group or dataset.
 void write_attribute(H5::H5Object& o, const std::string& name, const std::string& value);
 void write_attribute(H5::H5Object& o, const std::string& name, double value);
+
+/// Reading back (H5::Exception on a missing or mistyped object).
+std::vector<double> read_matrix(const H5::Group& g, const std::string& name, std::size_t& rows, std::size_t& cols);
+std::vector<std::string> read_strings(const H5::Group& g, const std::string& name);
+std::string read_string_attribute(const H5::H5Object& o, const std::string& name);
+double read_number_attribute(const H5::H5Object& o, const std::string& name);
 
 }  // namespace fp::output

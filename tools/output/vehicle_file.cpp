@@ -17,17 +17,8 @@ void append(std::vector<double>& out, const V& v) {
 
 }  // namespace
 
-void write_launch(const std::string& path, const dynamics::Environment& env,
-                  const vehicle::VehicleRunResult& run, const std::string& mission_name,
-                  const std::string& config_text, const std::string& overrides) {
-  H5::Exception::dontPrint();
-  try {
-    H5::H5File f(path, H5F_ACC_TRUNC);
-    write_flight_header(f, {mission_name, propagation::to_string(run.status), run.reason, config_text, overrides,
-                            static_cast<double>(run.steps), static_cast<double>(run.rhs_evaluations)});
-    H5::Group root = f.openGroup("/");
-    write_attribute(root, "in_orbit", run.in_orbit ? 1.0 : 0.0);
-
+void write_vehicle_flight(H5::Group& f, const dynamics::Environment& env, const vehicle::VehicleRunResult& run) {
+  {
     // The vehicle's history, with what the equations of motion computed at each sample.
     const auto& hist = run.history;
     const std::size_t n = hist.size();
@@ -67,7 +58,7 @@ void write_launch(const std::string& path, const dynamics::Environment& env,
       gimbal.insert(gimbal.end(), {s.x[vehicle::kGimbal] * kDeg, s.x[vehicle::kGimbal + 1] * kDeg});
       append<vehicle::kMaxTanks>(prop, s.x.segment<vehicle::kMaxTanks>(vehicle::kPropellant));
     }
-    H5::Group g = f.createGroup("/vehicle");
+    H5::Group g = f.createGroup("vehicle");
     write_matrix(g, "time", t, n, 1, "s", "time from liftoff (the epoch)");
     write_matrix(g, "position_i", ri, n, 3, "m", "CM position in I (GCRS)");
     write_matrix(g, "position_g", rg, n, 3, "m", "CM position in G (ITRF/ECEF)");
@@ -95,7 +86,7 @@ void write_launch(const std::string& path, const dynamics::Environment& env,
     write_matrix(g, "gimbal", gimbal, n, 2, "deg", "TVC actuator pitch and yaw angles");
     write_matrix(g, "propellant", prop, n, vehicle::kMaxTanks, "kg", "propellant remaining per tank");
 
-    H5::Group tl = f.createGroup("/timeline");
+    H5::Group tl = f.createGroup("timeline");
     std::vector<std::string> names;
     std::vector<double> tt, tlat, tlon, talt, tspeed;
     for (const auto& e : run.timeline) {
@@ -114,24 +105,49 @@ void write_launch(const std::string& path, const dynamics::Environment& env,
     write_matrix(tl, "altitude", talt, tt.size(), 1, "m", "height above the ellipsoid");
     write_matrix(tl, "speed_g", tspeed, tt.size(), 1, "m/s", "Earth-relative speed");
 
-    H5::Group dg = f.createGroup("/debris");
+    H5::Group dg = f.createGroup("debris");
     for (const auto& d : run.debris) {
       H5::Group b = dg.createGroup(d.name);
-      std::vector<double> bt, blat, blon, balt;
-      for (const auto& s : d.run.history) {
-        const dynamics::FlightConditions fc = dynamics::flight_conditions(env, s.t, s.x);
-        bt.push_back(s.t);
-        blat.push_back(fc.geodetic.latitude * kDeg);
-        blon.push_back(fc.geodetic.longitude * kDeg);
-        balt.push_back(fc.geodetic.altitude);
-      }
-      write_matrix(b, "time", bt, bt.size(), 1, "s", "time from liftoff");
-      write_matrix(b, "latitude", blat, bt.size(), 1, "deg", "geodetic latitude");
-      write_matrix(b, "longitude", blon, bt.size(), 1, "deg", "longitude");
-      write_matrix(b, "altitude", balt, bt.size(), 1, "m", "height above the ellipsoid");
+      write_body_history(b, env, d.run);
       write_attribute(b, "mass", d.separation.mass.mass);
-      write_attribute(b, "status", propagation::to_string(d.run.status));
     }
+  }
+}
+
+void write_body_history(H5::Group& b, const dynamics::Environment& env, const mission::RunResult& run) {
+  std::vector<double> bt, blat, blon, balt, speed, quat, rate;
+  for (const auto& s : run.history) {
+    const dynamics::FlightConditions fc = dynamics::flight_conditions(env, s.t, s.x);
+    bt.push_back(s.t);
+    blat.push_back(fc.geodetic.latitude * kDeg);
+    blon.push_back(fc.geodetic.longitude * kDeg);
+    balt.push_back(fc.geodetic.altitude);
+    speed.push_back(fc.v_g.norm());
+    append<4>(quat, s.x.segment<4>(dynamics::idx::quaternion).normalized());
+    append<3>(rate, s.x.segment<3>(dynamics::idx::rate));
+  }
+  const std::size_t n = bt.size();
+  write_matrix(b, "time", bt, n, 1, "s", "time from liftoff");
+  write_matrix(b, "latitude", blat, n, 1, "deg", "geodetic latitude");
+  write_matrix(b, "longitude", blon, n, 1, "deg", "longitude");
+  write_matrix(b, "altitude", balt, n, 1, "m", "height above the ellipsoid");
+  write_matrix(b, "speed_g", speed, n, 1, "m/s", "Earth-relative speed");
+  write_matrix(b, "quaternion", quat, n, 4, "1", "q0..q3 of B relative to V");
+  write_matrix(b, "body_rate", rate, n, 3, "rad/s", "angular velocity of B in B");
+  write_attribute(b, "status", propagation::to_string(run.status));
+}
+
+void write_launch(const std::string& path, const dynamics::Environment& env,
+                  const vehicle::VehicleRunResult& run, const std::string& mission_name,
+                  const std::string& config_text, const std::string& overrides) {
+  H5::Exception::dontPrint();
+  try {
+    H5::H5File f(path, H5F_ACC_TRUNC);
+    write_flight_header(f, {mission_name, propagation::to_string(run.status), run.reason, config_text, overrides,
+                            static_cast<double>(run.steps), static_cast<double>(run.rhs_evaluations)});
+    H5::Group root = f.openGroup("/");
+    write_attribute(root, "in_orbit", run.in_orbit ? 1.0 : 0.0);
+    write_vehicle_flight(root, env, run);
   } catch (const H5::Exception& e) {
     throw std::runtime_error(path + ": cannot write HDF5 file (" + e.getDetailMsg() + ")");
   }

@@ -8,12 +8,21 @@
 ///                cm, inertia (N x 9, row-major), mass_flow, thrust_b, vacuum_thrust,
 ///                aero_force_b, gimbal (pitch, yaw), propellant (N x tanks)
 ///   /timeline    name, time, latitude, longitude, altitude, speed_g, mass
-///   /debris/NAME for each dropped element: its history (as /history of a trajectory) and impact
+///   /debris/NAME for each dropped element: time, latitude, longitude, altitude, speed_g,
+///                quaternion, body_rate; attributes mass, status
 #include <string>
+
+#include <H5Cpp.h>
 
 #include "vehicle/vehicle_flight.hpp"
 
 namespace fp::output {
+
+/// The groups vehicle, timeline and debris of a launch, inside `where`.
+void write_vehicle_flight(H5::Group& where, const dynamics::Environment& env, const vehicle::VehicleRunResult& run);
+/// A ballistic body's history in `where`: time, latitude, longitude, altitude, speed_g,
+/// quaternion, body_rate, and a status attribute.
+void write_body_history(H5::Group& where, const dynamics::Environment& env, const mission::RunResult& run);
 
 void write_launch(const std::string& path, const dynamics::Environment& env,
                   const vehicle::VehicleRunResult& run, const std::string& mission_name,

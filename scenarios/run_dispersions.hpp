@@ -1,0 +1,73 @@
+#pragma once
+/// The dispersions of a campaign and the mission of one run: the base mission with every
+/// dispersed value drawn from the run's own streams (a pure function of (seed, run)).
+///
+/// Three kinds, each recorded as columns of the runs table:
+/// - a distribution on any numeric key of the base mission file, addressed by its key path, in
+///   the file's own units (`vehicle.elements[first_stage].motor.isp`, relative +-0.5 %);
+/// - a thrust-profile perturbation of a motor: scale, burn-time stretch, Gauss-Markov noise;
+/// - a wind-profile perturbation: scale, rotation, altitude-correlated noise.
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dispersions/dispersion.hpp"
+#include "dispersions/noise_profile.hpp"
+#include "vehicle/launch_spec.hpp"
+
+namespace fp::scenarios {
+
+/// A numeric key of the base mission file with its nominal value there.
+struct KeyDispersion {
+  dispersions::Dispersion dispersion;  ///< key_path canonical (list items by index)
+  double nominal = 0.0;                ///< in the file's units
+};
+
+/// The thrust of one motor (dispersions::ThrustPerturbation).
+struct ThrustDispersion {
+  std::string motor;  ///< motor name
+  int motor_index = 0;
+  std::optional<dispersions::Distribution> scale;    ///< the draw is the factor (e.g. normal(1, 0.01))
+  std::optional<dispersions::Distribution> stretch;  ///< the draw is the factor
+  dispersions::GaussMarkov noise;                    ///< relative; sigma 0: none
+};
+
+/// The wind profile (dispersions::WindPerturbation).
+struct WindDispersion {
+  std::optional<dispersions::Distribution> scale;     ///< the draw is the factor
+  std::optional<dispersions::Distribution> rotation;  ///< rad
+  double sigma = 0.0;                ///< m/s, per horizontal component; 0: no noise
+  double correlation_length = 2000;  ///< m
+  double step = 500;                 ///< m between profile rows
+  double top = 20000;                ///< m: no noise above
+};
+
+/// Values for numeric keys of the base mission -> the validated mission, or ConfigError-like
+/// std::exception for a value the mission does not accept. Provided by the config layer.
+using MissionRebuilder = std::function<vehicle::LaunchSpec(const std::vector<std::pair<std::string, double>>&)>;
+
+struct DispersionSet {
+  std::vector<KeyDispersion> keys;
+  std::vector<ThrustDispersion> thrust;
+  std::optional<WindDispersion> wind;
+  MissionRebuilder rebuild;  ///< required if keys is not empty
+
+  bool empty() const { return keys.empty() && thrust.empty() && !wind; }
+  /// Names of the recorded values, in order: the key paths, then thrust.<motor>.scale/.stretch,
+  /// then wind.scale and wind.rotation (rad).
+  std::vector<std::string> columns() const;
+};
+
+struct DispersedMission {
+  vehicle::LaunchSpec spec;
+  std::vector<double> values;  ///< the applied values, in DispersionSet::columns() order
+};
+
+/// The mission of run `run`. Throws what `rebuild` throws, or std::invalid_argument for a
+/// thrust or wind draw out of its domain (a non-positive factor).
+DispersedMission disperse(const DispersionSet& set, const vehicle::LaunchSpec& nominal, std::uint64_t seed,
+                          std::uint64_t run);
+
+}  // namespace fp::scenarios

@@ -1,0 +1,19 @@
+#pragma once
+/// The run context of a campaign spec, shared by `run` and `replay` so that a replayed run is
+/// flown exactly as the campaign flew it.
+#include "config/campaign_config.hpp"
+#include "scenarios/run_flight.hpp"
+
+namespace fp::cli {
+
+inline scenarios::CampaignContext campaign_context(const config::CampaignSpec& spec) {
+  scenarios::CampaignContext ctx = scenarios::campaign_context(spec.mission);
+  ctx.integrator = spec.integrator;
+  ctx.dispersions = spec.dispersions;
+  ctx.failures = spec.failures;
+  ctx.fragments = spec.fragments;
+  ctx.seed = spec.seed;
+  return ctx;
+}
+
+}  // namespace fp::cli

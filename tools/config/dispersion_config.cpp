@@ -1,0 +1,214 @@
+#include "config/dispersion_config.hpp"
+
+#include <cstdio>
+#include <numbers>
+#include <set>
+
+#include "config/config_error.hpp"
+#include "config/launch_config.hpp"
+#include "config/overrides.hpp"
+
+namespace fp::config {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string exact(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+/// Every motor of the base mission that has no propellant_mass in the file gets its nominal one
+/// (the default is what the nominal burn needs): a dispersed Isp or thrust then changes the
+/// burn, not what the tank was loaded with.
+std::vector<std::string> resolved_propellants(const YAML::Node& root, const vehicle::LaunchSpec& mission) {
+  std::vector<std::string> out;
+  const YAML::Node elements = root["vehicle"]["elements"];
+  if (!elements || !elements.IsSequence()) return out;
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    const YAML::Node el = elements[i];
+    if (!el.IsMap() || !el["motor"] || !el["motor"].IsMap() || el["motor"]["propellant_mass"]) continue;
+    const std::string name = el["name"].as<std::string>("");
+    const bool ring = el["count"] && el["count"].as<int>(1) > 1;
+    const std::string first = ring ? name + "_1" : name;
+    for (const auto& mo : mission.vehicle.motors)
+      if (mo.element >= 0 && mission.vehicle.elements[static_cast<std::size_t>(mo.element)].name == first)
+        out.push_back("vehicle.elements[" + std::to_string(i) + "].motor.propellant_mass=" + exact(mo.propellant_mass));
+  }
+  return out;
+}
+
+/// Re-reads the base mission with some keys set: the same validation as the file's own values.
+struct Rebuilder {
+  std::string text, file, dir;
+  std::vector<std::string> fixed;
+  ParseOptions options;
+  vehicle::LaunchSpec operator()(const std::vector<std::pair<std::string, double>>& values) const {
+    std::vector<std::string> o = fixed;
+    for (const auto& [key, v] : values) o.push_back(key + "=" + exact(v));
+    return parse_launch(text, file, dir, o, nullptr, options);
+  }
+};
+
+std::optional<dispersions::Distribution> optional_distribution(MapReader& m, const std::string& key, double scale) {
+  if (!m.has(key)) return std::nullopt;
+  return read_distribution(m.map(key), scale);
+}
+
+scenarios::KeyDispersion read_key(MapReader d, const YAML::Node& root) {
+  const std::string key = d.string("key");
+  const int modes = d.has("relative") + d.has("absolute") + d.has("value");
+  if (modes != 1) d.fail_here("give one of relative: {...}, absolute: {...} or value: {...} (the distribution)");
+  const std::string word = d.has("relative") ? "relative" : d.has("absolute") ? "absolute" : "value";
+  const dispersions::Mode mode = word == "relative"   ? dispersions::Mode::relative
+                                 : word == "absolute" ? dispersions::Mode::absolute
+                                                      : dispersions::Mode::value;
+  scenarios::KeyDispersion k{{key, read_distribution(d.map(word), 1.0), mode}, 0.0};
+  std::string why;
+  if (const auto found = find_key_path(root, key, &why)) {
+    if (!found->first.IsScalar()) d.fail("key", "'" + key + "' is not a number in the base mission");
+    try {
+      k.nominal = found->first.as<double>();
+    } catch (const YAML::Exception&) {
+      d.fail("key", "'" + key + "' is '" + found->first.Scalar() + "' in the base mission, not a number");
+    }
+    k.dispersion.key_path = found->second;
+  } else {
+    if (mode != dispersions::Mode::value)
+      d.fail("key", why + "; a key the base mission does not set can only be dispersed with value: {...}");
+    YAML::Node copy = YAML::Clone(root);
+    try {
+      k.dispersion.key_path = apply_overrides(copy, {key + "=0"}).front();
+    } catch (const ConfigError& e) {
+      d.fail("key", e.message());
+    }
+  }
+  d.finish();
+  return k;
+}
+
+void read_thrust(MapReader t, const vehicle::LaunchSpec& mission, std::vector<scenarios::ThrustDispersion>& out) {
+  const std::string motor = t.string("motor");
+  scenarios::ThrustDispersion td;
+  td.scale = optional_distribution(t, "scale", 1.0);
+  td.stretch = optional_distribution(t, "stretch", 1.0);
+  if (auto n = t.optional_map("noise")) {
+    td.noise.sigma = n->number("sigma", Range::non_negative());
+    td.noise.tau = n->number("correlation_time", Range::positive());
+    // Every grid point is a corner of the thrust curve (an event): a few seconds apart by default.
+    td.noise.dt = n->number_or("step", std::clamp(td.noise.tau / 2, 0.5, 5.0), Range{0.05, 1e4});
+    n->finish();
+  }
+  if (!td.scale && !td.stretch && !(td.noise.sigma > 0)) t.fail_here("give scale, stretch and/or noise");
+  bool any = false;
+  for (std::size_t i = 0; i < mission.vehicle.motors.size(); ++i) {
+    const std::string& name = mission.vehicle.motors[i].spec.name;
+    const bool copy = name.size() > motor.size() + 1 && name.rfind(motor + "_", 0) == 0 &&
+                      name.find_first_not_of("0123456789", motor.size() + 1) == std::string::npos;
+    if (name != motor && !copy) continue;
+    for (const auto& o : out)
+      if (o.motor == name) t.fail("motor", "motor '" + name + "' is dispersed twice");
+    scenarios::ThrustDispersion each = td;
+    each.motor = name;
+    each.motor_index = static_cast<int>(i);
+    out.push_back(each);
+    any = true;
+  }
+  if (!any) {
+    std::string known;
+    for (const auto& mo : mission.vehicle.motors) known += (known.empty() ? "" : ", ") + mo.spec.name;
+    t.fail("motor", "no motor '" + motor + "' in the vehicle (motors: " + known + ")");
+  }
+  t.finish();
+}
+
+scenarios::WindDispersion read_wind(MapReader w) {
+  scenarios::WindDispersion wd;
+  wd.scale = optional_distribution(w, "scale", 1.0);
+  wd.rotation = optional_distribution(w, "rotation_deg", kDeg);
+  if (auto n = w.optional_map("noise")) {
+    wd.sigma = n->number("sigma", Range::non_negative());
+    wd.correlation_length = n->number_or("correlation_length", wd.correlation_length, Range::positive());
+    wd.step = n->number_or("step", wd.step, Range{10.0, 1e5});
+    wd.top = n->number_or("top", wd.top, Range{0.0, 2e5, true, false});
+    if (wd.top / wd.step > 2000) n->fail("step", "more than 2000 rows below top");
+    n->finish();
+  }
+  if (!wd.scale && !wd.rotation && !(wd.sigma > 0)) w.fail_here("give scale, rotation_deg and/or noise");
+  w.finish();
+  return wd;
+}
+
+}  // namespace
+
+dispersions::Distribution read_distribution(MapReader m, double scale) {
+  try {
+    if (m.has("uniform")) {
+      const auto v = m.numbers("uniform", 2);
+      m.finish();
+      return dispersions::Uniform(v[0] * scale, v[1] * scale);
+    }
+    if (m.has("normal")) {
+      const auto v = m.numbers("normal", 2);
+      m.finish();
+      return dispersions::Normal(v[0] * scale, v[1] * scale);
+    }
+    if (m.has("truncated_normal")) {
+      const auto v = m.numbers("truncated_normal", 4);
+      m.finish();
+      return dispersions::TruncatedNormal(v[0] * scale, v[1] * scale, v[2] * scale, v[3] * scale);
+    }
+    if (m.has("triangular")) {
+      const auto v = m.numbers("triangular", 3);
+      m.finish();
+      return dispersions::Triangular(v[0] * scale, v[1] * scale, v[2] * scale);
+    }
+    if (m.has("lognormal")) {
+      const auto v = m.numbers("lognormal", 2);
+      m.finish();
+      return dispersions::Lognormal::from_median_factor(v[0] * scale, v[1]);
+    }
+  } catch (const std::invalid_argument& e) {
+    m.fail_here(e.what());
+  }
+  m.fail_here("expected a distribution: {uniform: [a, b]}, {normal: [mean, sigma]}, "
+              "{truncated_normal: [mean, sigma, lo, hi]}, {triangular: [a, mode, b]} or {lognormal: [median, factor]}");
+}
+
+scenarios::DispersionSet read_dispersions(MapReader& c, const Document& doc, const vehicle::LaunchSpec& mission) {
+  scenarios::DispersionSet set;
+  YAML::Node root = YAML::Load(doc.text);
+  Rebuilder rebuild{doc.text, doc.file, doc.directory, resolved_propellants(root, mission), {}};
+  rebuild.options.gravity = mission.mission.environment.gravity.coefficients;
+  rebuild.options.gravity_file = mission.mission.environment.gravity.file;
+  rebuild.options.dispersed = true;
+  apply_overrides(root, rebuild.fixed);
+  if (c.has("dispersions")) {
+    std::set<std::string> seen;
+    c.sequence("dispersions", [&](YAML::Node n, const std::string& path) {
+      MapReader d = c.reader(n, path);
+      set.keys.push_back(read_key(d, root));
+      if (!seen.insert(set.keys.back().dispersion.key_path).second)
+        throw ConfigError(c.where(n, path), path, "'" + set.keys.back().dispersion.key_path + "' is dispersed twice");
+    });
+    set.rebuild = rebuild;
+    // Every key at its nominal value (or run 0's draw where the file has none) must validate.
+    std::vector<std::pair<std::string, double>> values;
+    for (const auto& k : set.keys)
+      values.emplace_back(k.dispersion.key_path, k.dispersion.mode == dispersions::Mode::value
+                                                     ? dispersions::apply(k.dispersion, 0.0, 1, 0).value
+                                                     : k.nominal);
+    try {
+      set.rebuild(values);
+    } catch (const ConfigError& e) {
+      c.fail("dispersions", "the base mission does not accept " + e.key_path() + ": " + e.message());
+    }
+  }
+  if (c.has("thrust"))
+    c.sequence("thrust", [&](YAML::Node n, const std::string& path) { read_thrust(c.reader(n, path), mission, set.thrust); });
+  if (auto w = c.optional_map("wind")) set.wind = read_wind(std::move(*w));
+  return set;
+}
+
+}  // namespace fp::config
