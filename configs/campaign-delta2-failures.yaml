@@ -29,6 +29,12 @@ campaign:
   wind:
     rotation_deg: {uniform: [0, 360]}
     noise: {sigma: 5, correlation_length: 3000, step: 1000, top: 20000}
+  # Kept beside the tables: the nominal with its IIP trace, and the whole flight (attitude, rates,
+  # mass, forces; every dropped element and fragment) of the first runs, re-flown from (seed, run).
+  record:
+    sample_interval: 1.0
+    nominal: true
+    histories: {first: 10}
   failures:
     - {name: nominal, kind: none, weight: 0.20}
     - {name: engine_cutoff, kind: thrust_termination, weight: 0.15, time: {uniform: [1, 700]}}

@@ -27,6 +27,15 @@ Impact impact_of(const dynamics::Environment& env, double t, const dynamics::Sta
 
 }  // namespace
 
+bool same_outcome(const RunRecord& a, const RunRecord& b) {
+  if (a.dispersed != b.dispersed || a.impacts.size() != b.impacts.size() || a.end != b.end) return false;
+  for (std::size_t i = 0; i < a.impacts.size(); ++i) {
+    const Impact &x = a.impacts[i], &y = b.impacts[i];
+    if (x.body_id != y.body_id || x.t != y.t || x.r_g != y.r_g || x.mass != y.mass || x.speed != y.speed) return false;
+  }
+  return true;
+}
+
 CampaignContext campaign_context(const vehicle::LaunchSpec& mission) {
   CampaignContext c;
   c.mission = mission;

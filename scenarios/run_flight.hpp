@@ -52,6 +52,9 @@ struct RunRecord {
   double wall_time = 0.0;  ///< s
 };
 
+/// True if two records of a run have bit-identical dispersed values and impacts (a replay).
+bool same_outcome(const RunRecord& a, const RunRecord& b);
+
 /// A context for a nominal mission (its integrator); failures, fragments, dispersions to be set.
 CampaignContext campaign_context(const vehicle::LaunchSpec& mission);
 

@@ -56,6 +56,7 @@ check "replay of a run the file does not hold fails cleanly" "! $fp replay $tmp/
 sed 's/kind: tvc_hardover/kind: tvc_hardower/' $camp > $tmp/badcamp.yaml
 sed -i "s|mission: delta2-ascent.yaml|mission: $src/configs/delta2-ascent.yaml|" $tmp/badcamp.yaml
 check "an invalid campaign is rejected before any run" "! $fp run $tmp/badcamp.yaml --out $tmp/bad.h5 2> $tmp/err.txt && grep -q 'badcamp.yaml:.*kind: expected one of' $tmp/err.txt && [ ! -e $tmp/bad.h5.journal ]"
+check "campaign results hold the nominal IIP trace and the histories, reproduced" "h5ls -r $tmp/full.h5 > $tmp/ls.txt && grep -q '/nominal/iip/latitude' $tmp/ls.txt && grep -q '/histories/run_9/vehicle/body_rate' $tmp/ls.txt && h5dump -a /histories/run_4/reproduced $tmp/full.h5 | grep -q '(0): 1'"
 check "campaign results hold the spec" "h5dump -a /spec/campaign_yaml $tmp/full.h5 > $tmp/spec.txt && grep -q delta2-failures $tmp/spec.txt"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

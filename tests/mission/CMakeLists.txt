@@ -1,1 +1,1 @@
-fp_test(test_mission SOURCES test_orbits.cpp test_drag_reference.cpp test_breakpoints.cpp LIBS fp_mission)
+fp_test(test_mission SOURCES test_orbits.cpp test_drag_reference.cpp test_breakpoints.cpp test_iip.cpp LIBS fp_mission)

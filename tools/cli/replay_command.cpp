@@ -8,6 +8,7 @@
 
 #include "cli/campaign_setup.hpp"
 #include "cli/commands.hpp"
+#include "output/campaign_histories.hpp"
 #include "output/h5_helpers.hpp"
 #include "output/vehicle_file.hpp"
 #include "vehicle/failure.hpp"
@@ -105,11 +106,7 @@ void write_replay(const std::string& out, const scenarios::RunRecord& r, const s
       output::write_strings(g, "dispersed_columns", columns, "names of the dispersed values");
     }
     output::write_vehicle_flight(root, *flight.environment, flight.vehicle);
-    H5::Group fg = f.createGroup("/fragments");
-    for (std::size_t k = 0; k < flight.fragments.size(); ++k) {
-      H5::Group b = fg.createGroup(std::to_string(k) + "_" + flight.fragment_names[k]);
-      output::write_body_history(b, *flight.environment, flight.fragments[k]);
-    }
+    output::write_fragments(root, flight);
     std::vector<double> t, lat, lon, id;
     for (const auto& im : r.impacts) {
       t.push_back(im.t);

@@ -9,7 +9,9 @@
 #include "cli/campaign_setup.hpp"
 #include "cli/commands.hpp"
 #include "config/campaign_config.hpp"
+#include "mission/iip.hpp"
 #include "output/campaign_file.hpp"
+#include "output/campaign_histories.hpp"
 #include "scenarios/campaign_runner.hpp"
 
 namespace po = boost::program_options;
@@ -33,6 +35,47 @@ std::string campaign_key(const std::string& spec, const std::string& mission, st
   char b[20];
   std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
   return b;
+}
+
+/// The nominal trajectory with its IIP trace, and the whole flight of the selected runs, each
+/// re-flown from (seed, run) and checked against the record the campaign kept.
+void record_histories(const std::string& out, const config::RecordSpec& rs, const scenarios::CampaignContext& ctx,
+                      const std::map<std::uint64_t, scenarios::RunRecord>& records) {
+  H5::Exception::dontPrint();
+  try {
+    H5::H5File f(out, H5F_ACC_RDWR);
+    if (rs.nominal) {
+      scenarios::CampaignContext nominal = ctx;
+      nominal.dispersions = {};
+      scenarios::FailureMode none;
+      none.name = "nominal";
+      nominal.failures.modes = {none};
+      scenarios::RunFlight flight;
+      scenarios::fly_run(nominal, 0, &flight, rs.sample_interval);
+      const mission::IipSolver iip(*flight.environment, ctx.integrator);
+      output::IipTrace trace;
+      for (const auto& s : flight.vehicle.history) {
+        const mission::InstantaneousImpact hit =
+            iip(s.t, s.x.segment<3>(dynamics::idx::position), s.x.segment<3>(dynamics::idx::velocity));
+        trace.time.push_back(s.t);
+        trace.latitude.push_back(hit.lands ? hit.point.latitude : NAN);
+        trace.longitude.push_back(hit.lands ? hit.point.longitude : NAN);
+        trace.impact_time.push_back(hit.lands ? hit.time : NAN);
+      }
+      output::write_nominal(f, flight, trace);
+    }
+    for (const auto& [id, rec] : records) {
+      if (!rs.selected(id)) continue;
+      scenarios::RunFlight flight;
+      const scenarios::RunRecord again = scenarios::fly_run(ctx, id, &flight, rs.sample_interval);
+      const bool same = scenarios::same_outcome(again, rec);
+      if (!same) std::fprintf(stderr, "warning: run %llu re-flown for its history differs from its record\n",
+                              static_cast<unsigned long long>(id));
+      output::write_run_history(f, again, flight, {rs.vehicle, rs.elements, rs.fragments}, same);
+    }
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(out + ": cannot add the histories (" + e.getDetailMsg() + ")");
+  }
 }
 
 }  // namespace
@@ -124,6 +167,7 @@ int run(const std::vector<std::string>& args) {
   output::CampaignHeader h{spec.name, doc.text, spec.mission_document.text, spec.mission_path,
                            spec.seed, spec.runs, ro.shard, ro.shard_count, spec.dispersions.columns()};
   output::write_campaign(out, h, records);
+  record_histories(out, spec.record, ctx, records);
   const double rate = summary.progress.elapsed > 0 ? summary.progress.done / summary.progress.elapsed : 0.0;
   std::printf("%s: %zu runs in the results (%llu flown now in %.1f s, %.1f runs/s, %.0f steps and %.0f RHS evaluations per run)\n",
               out.c_str(), records.size(), static_cast<unsigned long long>(summary.progress.done), summary.progress.elapsed,

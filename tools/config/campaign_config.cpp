@@ -127,6 +127,28 @@ CampaignSpec read_campaign(MapReader& root, const std::string& path, const std::
     });
   }
   c.dispersions = read_dispersions(m, c.mission_document, c.mission);
+  if (auto r = m.optional_map("record")) {
+    c.record.sample_interval = r->number_or("sample_interval", 1.0, Range{1e-3, 1e4});
+    c.record.nominal = r->boolean_or("nominal", true);
+    if (auto h = r->optional_map("histories")) {
+      c.record.first = static_cast<std::uint64_t>(h->integer_or("first", 0, 0, 100000));
+      c.record.every = static_cast<std::uint64_t>(h->integer_or("every", 0, 0, 100'000'000));
+      if (h->has("runs"))
+        for (double id : h->numbers("runs", -1, Range::closed(0, 1e8))) c.record.runs.push_back(static_cast<std::uint64_t>(id));
+      if (h->has("bodies")) {
+        c.record.vehicle = c.record.elements = c.record.fragments = false;
+        h->sequence("bodies", [&](YAML::Node n, const std::string& path) {
+          const std::string b = n.IsScalar() ? n.Scalar() : "";
+          if (b == "vehicle") c.record.vehicle = true;
+          else if (b == "elements") c.record.elements = true;
+          else if (b == "fragments") c.record.fragments = true;
+          else throw ConfigError(h->where(n, path), path, "expected vehicle, elements or fragments, got '" + b + "'");
+        });
+      }
+      h->finish();
+    }
+    r->finish();
+  }
   bool breakup = false;
   for (const auto& mode : c.failures.modes) breakup = breakup || mode.kind == K::breakup;
   if (breakup) {

@@ -12,6 +12,22 @@
 
 namespace fp::config {
 
+/// What the results file keeps beyond the runs and impacts tables (section `record`).
+struct RecordSpec {
+  double sample_interval = 1.0;  ///< s between history samples
+  /// Runs whose whole flight is kept: ids below `first`, every `every`-th (0: none), and `runs`.
+  std::uint64_t first = 0, every = 0;
+  std::vector<std::uint64_t> runs;
+  bool vehicle = true, elements = true, fragments = true;  ///< which bodies of those runs
+  bool nominal = true;  ///< the nominal trajectory with its IIP trace
+  bool selected(std::uint64_t run) const {
+    if (run < first || (every > 0 && run % every == 0)) return true;
+    for (auto r : runs)
+      if (r == run) return true;
+    return false;
+  }
+};
+
 struct CampaignSpec {
   std::string name;
   std::string mission_path;       ///< the base mission file
@@ -26,6 +42,7 @@ struct CampaignSpec {
   scenarios::FailureModel failures;
   std::vector<scenarios::FragmentClass> fragments;
   scenarios::DispersionSet dispersions;
+  RecordSpec record;
 };
 
 CampaignSpec load_campaign(const std::string& path, const std::vector<std::string>& overrides = {},

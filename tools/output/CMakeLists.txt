@@ -1,5 +1,5 @@
 # HDF5 output. The physics never links this library.
 add_library(fp_output STATIC h5_helpers.cpp trajectory_file.cpp vehicle_file.cpp campaign_file.cpp
-  campaign_merge.cpp)
+  campaign_merge.cpp campaign_histories.cpp)
 target_include_directories(fp_output PUBLIC ${CMAKE_SOURCE_DIR}/tools)
 target_link_libraries(fp_output PUBLIC fp_mission fp_vehicle fp_scenarios HDF5::HDF5)

@@ -17,8 +17,9 @@ void append(std::vector<double>& out, const V& v) {
 
 }  // namespace
 
-void write_vehicle_flight(H5::Group& f, const dynamics::Environment& env, const vehicle::VehicleRunResult& run) {
-  {
+void write_vehicle_flight(H5::Group& f, const dynamics::Environment& env, const vehicle::VehicleRunResult& run,
+                          bool with_vehicle, bool with_debris) {
+  if (with_vehicle) {
     // The vehicle's history, with what the equations of motion computed at each sample.
     const auto& hist = run.history;
     const std::size_t n = hist.size();
@@ -104,7 +105,8 @@ void write_vehicle_flight(H5::Group& f, const dynamics::Environment& env, const 
     write_matrix(tl, "longitude", tlon, tt.size(), 1, "deg", "longitude");
     write_matrix(tl, "altitude", talt, tt.size(), 1, "m", "height above the ellipsoid");
     write_matrix(tl, "speed_g", tspeed, tt.size(), 1, "m/s", "Earth-relative speed");
-
+  }
+  if (with_debris) {
     H5::Group dg = f.createGroup("debris");
     for (const auto& d : run.debris) {
       H5::Group b = dg.createGroup(d.name);

@@ -18,8 +18,9 @@
 
 namespace fp::output {
 
-/// The groups vehicle, timeline and debris of a launch, inside `where`.
-void write_vehicle_flight(H5::Group& where, const dynamics::Environment& env, const vehicle::VehicleRunResult& run);
+/// The groups vehicle and timeline (with_vehicle) and debris (with_debris) of a launch, in `where`.
+void write_vehicle_flight(H5::Group& where, const dynamics::Environment& env, const vehicle::VehicleRunResult& run,
+                          bool with_vehicle = true, bool with_debris = true);
 /// A ballistic body's history in `where`: time, latitude, longitude, altitude, speed_g,
 /// quaternion, body_rate, and a status attribute.
 void write_body_history(H5::Group& where, const dynamics::Environment& env, const mission::RunResult& run);

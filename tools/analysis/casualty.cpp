@@ -1,0 +1,111 @@
+#include "analysis/casualty.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace fp::analysis {
+
+namespace {
+
+/// Counted impacts as points and weights w A_c.
+void counted(const std::vector<Impact>& impacts, const CasualtyOptions& options,
+             std::vector<GeoPoint>& points, std::vector<double>& weights) {
+  for (const auto& i : impacts) {
+    if (i.kinetic_energy < options.min_kinetic_energy) continue;
+    points.push_back(i.point);
+    weights.push_back(i.probability * i.casualty_area);
+  }
+}
+
+bool positive_total(const std::vector<double>& weights) {
+  double total = 0;
+  for (double w : weights) total += w;
+  return total > 0;
+}
+
+void finish(CasualtyExpectation& e) {
+  std::sort(e.cells.begin(), e.cells.end(),
+            [](const CellContribution& a, const CellContribution& b) { return a.casualties > b.casualties; });
+  e.total = 0;
+  for (const auto& c : e.cells) e.total += c.casualties;
+}
+
+}  // namespace
+
+double casualty_area(double fragment_area, double person_area) {
+  const double r = std::sqrt(fragment_area) + std::sqrt(person_area);
+  return r * r;
+}
+
+CasualtyExpectation casualty_expectation(const std::vector<Impact>& impacts, const PopulationGrid& population,
+                                         const CasualtyOptions& options) {
+  CasualtyExpectation e;
+  std::map<std::size_t, CellContribution> cells;
+  const LatLonGrid& grid = population.grid();
+  for (const auto& i : impacts) {
+    if (i.kinetic_energy < options.min_kinetic_energy) {
+      ++e.skipped;
+      continue;
+    }
+    ++e.counted;
+    const auto k = grid.index(i.point);
+    if (!k) continue;
+    const double density = population.cell_density(*k);
+    if (density <= 0) continue;
+    CellContribution& c = cells[*k];
+    c.cell = *k;
+    c.centre = grid.centre(static_cast<int>(*k / grid.cols), static_cast<int>(*k % grid.cols));
+    c.density = density;
+    c.probability += i.probability;
+    c.casualties += i.probability * i.casualty_area * density;
+  }
+  for (auto& [k, c] : cells) e.cells.push_back(c);
+  finish(e);
+  return e;
+}
+
+CasualtyExpectation casualty_expectation(const ProbabilityGrid& probability, double casualty_area,
+                                         const PopulationGrid& population) {
+  CasualtyExpectation e;
+  const LatLonGrid& grid = probability.grid;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    if (probability.probability[k] <= 0) continue;
+    const GeoPoint centre = grid.centre(static_cast<int>(k / grid.cols), static_cast<int>(k % grid.cols));
+    const double density = population.density(centre);
+    if (density <= 0) continue;
+    e.cells.push_back({k, centre, probability.probability[k], density,
+                       probability.probability[k] * casualty_area * density});
+  }
+  finish(e);
+  return e;
+}
+
+CasualtyExpectation smoothed_casualty_expectation(const std::vector<Impact>& impacts,
+                                                  const PopulationGrid& population, const LatLonGrid& grid,
+                                                  const CasualtyOptions& options, const KdeOptions& kde) {
+  std::vector<GeoPoint> points;
+  std::vector<double> weights;
+  counted(impacts, options, points, weights);
+  CasualtyExpectation e;
+  if (positive_total(weights))
+    e = casualty_expectation(smoothed_probability_grid(grid, points, weights, kde), 1.0, population);
+  e.counted = points.size();
+  e.skipped = impacts.size() - points.size();
+  return e;
+}
+
+std::vector<double> individual_risk(const std::vector<Impact>& impacts, const std::vector<GeoPoint>& at,
+                                    const CasualtyOptions& options, const KdeOptions& kde) {
+  std::vector<GeoPoint> points;
+  std::vector<double> weights;
+  counted(impacts, options, points, weights);
+  std::vector<double> risk(at.size(), 0.0);
+  if (!positive_total(weights)) return risk;
+  const TangentPlane plane(mean_impact_point(points, weights));
+  const KernelDensity density(plane.to_plane(points), weights, kde);
+  for (std::size_t k = 0; k < at.size(); ++k) risk[k] = density.density(plane.to_plane(at[k]));
+  return risk;
+}
+
+}  // namespace fp::analysis

@@ -1,0 +1,76 @@
+#pragma once
+/// \file
+/// Casualty expectation and individual risk (DESIGN.md sect. 5; 14 CFR 450.101: collective
+/// Ec <= 1e-4, individual probability of casualty <= 1e-6). A fragment hits a person when their
+/// footprints overlap: casualty area A_c = (sqrt(A_fragment) + sqrt(A_person))^2 (RCC 321,
+/// "Common Risk Criteria Standards for National Test Ranges"), with a standing person
+/// A_person = 0.36 m^2.
+#include <cstddef>
+#include <vector>
+
+#include "analysis/geo.hpp"
+#include "analysis/kernel_density.hpp"
+#include "analysis/population.hpp"
+#include "analysis/probability_grid.hpp"
+
+namespace fp::analysis {
+
+constexpr double default_person_area = 0.36;        ///< m^2
+constexpr double default_min_kinetic_energy = 15.0;  ///< J: below this a fragment is not counted
+
+/// (sqrt(fragment_area) + sqrt(person_area))^2, m^2.
+double casualty_area(double fragment_area, double person_area = default_person_area);
+
+/// One impact: where, with what probability, with what casualty area and energy.
+struct Impact {
+  GeoPoint point;
+  double probability = 0;     ///< weight: e.g. P(failure mode) x fragment count / runs
+  double casualty_area = 0;   ///< m^2, A_c
+  double kinetic_energy = 0;  ///< J at impact
+};
+
+struct CasualtyOptions {
+  double min_kinetic_energy = default_min_kinetic_energy;  ///< J; impacts below are skipped
+};
+
+/// One ground cell's share of Ec.
+struct CellContribution {
+  std::size_t cell = 0;         ///< index in its LatLonGrid
+  GeoPoint centre;
+  /// Impact probability in the cell (counted impacts only); in smoothed_casualty_expectation
+  /// the A_c-weighted probability sum w_i A_c,i (m^2).
+  double probability = 0;
+  double density = 0;           ///< people per m^2
+  double casualties = 0;        ///< expected casualties from this cell
+};
+
+struct CasualtyExpectation {
+  double total = 0;                     ///< Ec
+  std::vector<CellContribution> cells;  ///< cells with a non-zero share, largest first
+  std::size_t counted = 0, skipped = 0; ///< impacts at or above / below the energy threshold
+};
+
+/// Ec = sum_i w_i A_c,i D(lat_i, lon_i), per population cell (D per m^2; 0 outside the grid).
+CasualtyExpectation casualty_expectation(const std::vector<Impact>& impacts, const PopulationGrid& population,
+                                         const CasualtyOptions& options = {});
+
+/// Ec = sum over cells of P(cell) A_c D(cell centre), from a (smoothed) probability grid of
+/// impacts sharing one casualty area. For mixed casualty areas build the grid with weights
+/// w_i A_c,i and pass casualty_area = 1 (smoothed_casualty_expectation does this). The density
+/// is read at the cell centre: use a probability grid no coarser than the population grid.
+CasualtyExpectation casualty_expectation(const ProbabilityGrid& probability, double casualty_area,
+                                         const PopulationGrid& population);
+
+/// Ec from the kernel-smoothed grid of the counted impacts weighted by w_i A_c,i.
+CasualtyExpectation smoothed_casualty_expectation(const std::vector<Impact>& impacts,
+                                                  const PopulationGrid& population, const LatLonGrid& grid,
+                                                  const CasualtyOptions& options = {},
+                                                  const KdeOptions& kde = {});
+
+/// Individual probability of casualty of a person at each of `at`: the kernel density (per m^2)
+/// of the counted impacts weighted by w_i A_c,i, i.e. sum_i w_i A_c,i K_H(x - x_i), evaluated in
+/// the tangent plane about their mean impact point. 0 when no impact is counted.
+std::vector<double> individual_risk(const std::vector<Impact>& impacts, const std::vector<GeoPoint>& at,
+                                    const CasualtyOptions& options = {}, const KdeOptions& kde = {});
+
+}  // namespace fp::analysis
