@@ -10,25 +10,30 @@ campaign:
   # Looser than the single-trajectory config (rel 1e-9): 2.5x faster, the same orbit, dropped
   # stages within ~10 m after 2 500 km; tumbling re-entries are chaotic at any tolerance.
   integrator: {rel_tol: 1.0e-7, abs_tol: 1.0e-4}
+  # A suborbital coast (a dispersed flight short of orbit) takes longer than the ascent to land.
+  max_time: 7200
   # Dispersions of every run (each drawn from the run's own streams): any numeric key of the base
-  # mission, in its units; thrust-profile perturbations; a wind profile. Sigmas are illustrative.
+  # mission, in its units; thrust-profile perturbations; a wind profile. Sigmas are illustrative
+  # and small: the ascent steers open-loop after its gravity turn (a pitch programme) with only a
+  # closed-loop SECO, so first-stage thrust noise and winds above ~1 % and ~1 m/s make many
+  # nominal flights miss orbit (they then coast down and are recorded as such).
   dispersions:
-    - {key: "vehicle.elements[first_stage].motor.isp", relative: {normal: [0, 0.003]}}
-    - {key: "vehicle.elements[second_stage].motor.isp", relative: {normal: [0, 0.003]}}
-    - {key: "vehicle.elements[first_stage].motor.propellant_mass", relative: {normal: [0, 0.002]}}
-    - {key: "vehicle.elements[first_stage].parts[0].shell.mass", relative: {normal: [0, 0.02]}}   # dry mass
+    - {key: "vehicle.elements[first_stage].motor.isp", relative: {normal: [0, 0.001]}}
+    - {key: "vehicle.elements[second_stage].motor.isp", relative: {normal: [0, 0.001]}}
+    - {key: "vehicle.elements[first_stage].motor.propellant_mass", relative: {normal: [0, 0.001]}}
+    - {key: "vehicle.elements[first_stage].parts[0].shell.mass", relative: {normal: [0, 0.01]}}   # dry mass
     - {key: "vehicle.elements[payload].parts[0].lumped.mass", absolute: {uniform: [-20, 20]}}
-    - {key: vehicle.drag_scale, value: {normal: [1, 0.05]}}
-    - {key: environment.atmosphere.density_scale, value: {truncated_normal: [1, 0.05, 0.8, 1.2]}}
-    - {key: launch.attitude_deg.yaw, absolute: {normal: [0, 0.1]}}
-    - {key: launch.body_rate_dps.q, value: {normal: [0, 0.05]}}
+    - {key: vehicle.drag_scale, value: {normal: [1, 0.03]}}
+    - {key: environment.atmosphere.density_scale, value: {truncated_normal: [1, 0.03, 0.9, 1.1]}}
+    - {key: launch.attitude_deg.yaw, absolute: {normal: [0, 0.05]}}
+    - {key: launch.body_rate_dps.q, value: {normal: [0, 0.02]}}
     - {key: launch.window_offset, value: {uniform: [0, 1800]}}   # a 30-minute launch window
   thrust:
-    - {motor: first_stage, scale: {normal: [1, 0.007]}, noise: {sigma: 0.005, correlation_time: 10, step: 5}}
-    - {motor: strap_on, scale: {normal: [1, 0.01]}, stretch: {normal: [1, 0.01]}}   # each strap_on_N
+    - {motor: first_stage, scale: {normal: [1, 0.001]}, noise: {sigma: 0.001, correlation_time: 10, step: 5}}
+    - {motor: strap_on, scale: {normal: [1, 0.005]}, stretch: {normal: [1, 0.003]}}   # each strap_on_N
   wind:
     rotation_deg: {uniform: [0, 360]}
-    noise: {sigma: 5, correlation_length: 3000, step: 1000, top: 20000}
+    noise: {sigma: 1, correlation_length: 3000, step: 1000, top: 20000}
   # Kept beside the tables: the nominal with its IIP trace, and the whole flight (attitude, rates,
   # mass, forces; every dropped element and fragment) of the first runs, re-flown from (seed, run).
   record:

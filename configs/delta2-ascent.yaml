@@ -17,7 +17,7 @@ environment:
 launch:
   site: ksc
   attitude_deg: {yaw: 86, pitch: 90, bank: 0}   # launch azimuth 86 deg: inclination ~28.5 deg
-  orbit_perigee_altitude: 150000
+  orbit_perigee_altitude: 100000   # m: a final burnout above this perigee is an orbit (it decays later, not on this range)
 vehicle:
   name: Delta II 742x (ascent)
   cp_method: barrowman
@@ -55,9 +55,15 @@ vehicle:
       - [1500, -26.1, 86]
     turn_start: 12
     turn_end: 116
+    cutoff_perigee_altitude: 200000   # m: closed-loop SECO when the osculating perigee reaches it
     natural_frequency: 2.0
     damping: 0.7
   tvc: {max_angle_deg: 6, max_rate_dps: 10, time_constant: 0.1}
+  # Illustrative limits (not published Delta II values): the structure fails at about three
+  # times the nominal's largest q-alpha (~45 kPa deg at max q); the flight termination system
+  # destroys a vehicle turning faster than 25 deg/s (the nominal stays below 3 deg/s).
+  structure: {q_alpha_limit_kpa_deg: 150}
+  fts: {max_rate_dps: 25}
   elements:
     - name: fairing
       parts:
@@ -78,7 +84,9 @@ vehicle:
       parts:
         - shell: {station: 0, length: 6.0, outer_radius: 1.22, thickness: 0.004, mass: 950}
         - liquid: {station: 0.5, length: 4.5, radius: 1.2}
-      motor: {thrust: 43657, burn_time: 431, isp: 319, exit_area: 0.0, nozzle_station: 6.0,
+      # 440 s of propellant; the guidance cuts the burn off at insertion (~433 s nominal, see
+      # cutoff_perigee_altitude), the rest is the reserve that dispersed flights draw on.
+      motor: {thrust: 43657, burn_time: 440, isp: 319, exit_area: 0.0, nozzle_station: 6.0,
               ignition_time: 277, gimballed: true}
     - name: first_stage
       station: 14.5

@@ -41,7 +41,7 @@ std::string journal_line(const RunRecord& r) {
   for (const Impact& im : r.impacts) {
     o << "\tI\t" << static_cast<int>(im.body) << '\t' << im.body_id << '\t' << clean(im.body_name);
     for (double v : {im.t, im.latitude, im.longitude, im.r_g.x(), im.r_g.y(), im.r_g.z(), im.speed,
-                     im.flight_path_angle, im.mass, im.kinetic_energy, im.ballistic_coefficient})
+                     im.flight_path_angle, im.mass, im.kinetic_energy, im.ballistic_coefficient, im.area})
       put(o, v);
   }
   o << "\tE\n";
@@ -94,6 +94,7 @@ bool parse_journal_line(const std::string& line, RunRecord& r) {
       im.mass = num();
       im.kinetic_energy = num();
       im.ballistic_coefficient = num();
+      im.area = num();
       r.impacts.push_back(im);
     }
     return next() == "E";

@@ -9,7 +9,8 @@
 namespace fp::scenarios {
 namespace {
 
-Impact impact_of(const dynamics::Environment& env, double t, const dynamics::State& x, double mass, double beta) {
+Impact impact_of(const dynamics::Environment& env, double t, const dynamics::State& x, double mass, double beta,
+                 double area) {
   Impact im;
   im.t = t;
   const dynamics::FlightConditions fc = dynamics::flight_conditions(env, t, x);
@@ -22,6 +23,7 @@ Impact impact_of(const dynamics::Environment& env, double t, const dynamics::Sta
   im.mass = mass;
   im.kinetic_energy = 0.5 * mass * im.speed * im.speed;
   im.ballistic_coefficient = beta;
+  im.area = area;
   return im;
 }
 
@@ -72,6 +74,7 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flig
     const dynamics::Environment& env = *launch->environment;
     vehicle::VehicleFlightSettings settings = launch->flight;
     settings.integrator = ctx.integrator;
+    if (ctx.max_time > 0.0) settings.max_time = ctx.max_time;
     settings.record_history = flight != nullptr;
     settings.sample_interval = sample_interval;
     if (flight) flight->environment = launch->environment;
@@ -85,10 +88,13 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flig
     rec.end = r.status != propagation::Status::completed ? propagation::to_string(r.status)
               : r.impacted                               ? "impact"
               : r.in_orbit                               ? "orbit"
+              : r.terminated                             ? "terminated"
               : r.broken_up                              ? "breakup"
                                                          : "end";
     if (r.impacted) {
-      Impact im = impact_of(env, r.final_time, vehicle::rigid_part(r.final_state), r.final_mass.mass, 0.0);
+      double frontal = 0.0;  // the intact vehicle: the sum of its bodies' reference areas
+      for (const auto& b : model->aero_bodies) frontal += b.aero.geometry().reference_area();
+      Impact im = impact_of(env, r.final_time, vehicle::rigid_part(r.final_state), r.final_mass.mass, 0.0, frontal);
       im.body = Impact::Body::vehicle;
       im.body_name = model->name;
       rec.impacts.push_back(im);
@@ -99,7 +105,8 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flig
       if (d.run.impacted) {
         const auto& last = d.run.events.back();
         Impact im = impact_of(env, last.t, last.x, d.separation.mass.mass,
-                              d.separation.mass.mass / (el.debris_drag_coefficient * el.debris_reference_area));
+                              d.separation.mass.mass / (el.debris_drag_coefficient * el.debris_reference_area),
+                              el.debris_reference_area);
         im.body = Impact::Body::element;
         im.body_name = d.name;
         im.body_id = id;
@@ -133,7 +140,7 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flig
         rec.rhs_evaluations += fr.rhs_evaluations;
         if (fr.impacted) {
           const auto& last = fr.events.back();
-          Impact im = impact_of(env, last.t, last.x, f.mass, f.mass / (fc.drag_coefficient * fc.area));
+          Impact im = impact_of(env, last.t, last.x, f.mass, f.mass / (fc.drag_coefficient * fc.area), fc.area);
           im.body = Impact::Body::fragment;
           im.body_name = fc.name;
           im.body_id = id;

@@ -17,6 +17,7 @@ struct CampaignContext {
   vehicle::LaunchSpec mission;      ///< the nominal mission
   vehicle::PreparedLaunch launch;   ///< the nominal, built once; runs share its models
   propagation::Settings integrator; ///< of every flight of the campaign
+  double max_time = 0.0;            ///< s, end time of the vehicle's flight; 0: the mission's
   FailureModel failures;
   std::vector<FragmentClass> fragments;
   DispersionSet dispersions;
@@ -36,6 +37,7 @@ struct Impact {
   double mass = 0.0;                  ///< kg
   double kinetic_energy = 0.0;        ///< J, Earth-relative
   double ballistic_coefficient = 0.0;  ///< kg/m^2 (m / (C_D A)); 0 for the intact vehicle
+  double area = 0.0;  ///< m^2: the body's reference area (fragment class, element debris, vehicle frontal)
 };
 
 struct RunRecord {

@@ -113,7 +113,7 @@ void VehicleEvents::apply_failure(double t, VehicleState& x) {
 }
 
 int VehicleEvents::direction(int i) const {
-  return i == altitude_up || i == mach_up || i == schedule ? +1 : -1;
+  return i == altitude_up || i == mach_up || i == schedule || i == insertion ? +1 : -1;
 }
 
 double VehicleEvents::g(int i, double t, const VehicleState& x) const {
@@ -125,10 +125,21 @@ double VehicleEvents::g(int i, double t, const VehicleState& x) const {
     case mach_up: return mach_.points().empty() ? -1.0 : air(t, x).mach - mach_.above();
     case mach_down: return mach_.points().empty() ? 1.0 : air(t, x).mach - mach_.below();
     case load: {
-      const double limit = model_->failure.q_alpha_limit;
-      if (!std::isfinite(limit) || model_->failure.kind != Failure::Kind::breakup) return 1.0;
+      const bool mode_limit = model_->failure.kind == Failure::Kind::breakup;
+      const double limit = std::min(model_->structural_q_alpha_limit,
+                                    mode_limit ? model_->failure.q_alpha_limit : kNever);
+      if (!std::isfinite(limit)) return 1.0;
       return limit - air(t, x).q_alpha;
     }
+    case insertion: {
+      if (!std::isfinite(model_->cutoff_perigee_altitude) || !last_stage_burning()) return -1.0;
+      const dynamics::Environment& env = system_->environment();
+      const Orbit o = osculating_orbit(x.segment<3>(dynamics::idx::position), x.segment<3>(dynamics::idx::velocity),
+                                       gravity::gm(env.gravity), env.earth.equatorial_radius());
+      return o.perigee_altitude - model_->cutoff_perigee_altitude;
+    }
+    case fts:
+      return std::isfinite(model_->fts_rate_limit) ? model_->fts_rate_limit - x.segment<3>(dynamics::idx::rate).norm() : 1.0;
     case schedule: return next_ < schedule_.size() ? t - schedule_[next_].t : -1.0;
     default: {
       const std::size_t k = static_cast<std::size_t>(i - kFixed);
@@ -141,6 +152,14 @@ void VehicleEvents::initialize(double t, const VehicleState& x) {
   if (!altitude_.points().empty()) altitude_.locate(mission::altitude(system_->environment(), t, rigid_part(x)));
   if (!mach_.points().empty()) mach_.locate(mission::mach_number(system_->environment(), t, rigid_part(x)));
   timeline_.push_back({"liftoff", t, x});
+}
+
+bool VehicleEvents::last_stage_burning() const {
+  for (std::size_t s = next_; s < schedule_.size(); ++s)
+    if (schedule_[s].kind == ignition) return false;
+  for (std::size_t k = 0; k < model_->motors.size(); ++k)
+    if (mode_->burning[k]) return true;
+  return false;
 }
 
 bool VehicleEvents::all_burned_out() const {
@@ -212,6 +231,15 @@ propagation::EventAction VehicleEvents::action(int i, double t, VehicleState& x)
       mode_->broken_up = true;
       timeline_.push_back({"breakup q-alpha", t, x});
       return EventAction::stop;
+    case insertion:
+      timeline_.push_back({"insertion cutoff", t, x});
+      for (std::size_t k = 0; k < model_->motors.size(); ++k) cut_off(k, t, x);
+      break;
+    case fts:
+      mode_->broken_up = true;
+      terminated_ = true;
+      timeline_.push_back({"flight termination", t, x});
+      return EventAction::stop;
     case schedule: {
       const double t_due = schedule_[next_].t;
       while (next_ < schedule_.size() && schedule_[next_].t <= t_due) {
@@ -229,6 +257,11 @@ propagation::EventAction VehicleEvents::action(int i, double t, VehicleState& x)
           apply_failure(t, x);
           if (mode_->broken_up) {
             timeline_.push_back({"breakup", t, x});
+            return EventAction::stop;
+          }
+          if (g(fts, t, x) < 0.0) {  // a tumble's rate jump past the limit: no crossing to find
+            mode_->broken_up = terminated_ = true;
+            timeline_.push_back({"flight termination", t, x});
             return EventAction::stop;
           }
         }

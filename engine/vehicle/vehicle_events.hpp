@@ -42,6 +42,7 @@ class VehicleEvents {
   bool impacted() const { return impacted_; }
   bool broken_up() const { return mode_->broken_up; }
   bool in_orbit() const { return in_orbit_; }
+  bool terminated() const { return terminated_; }  ///< broken up by the flight termination system
   const std::vector<Separation>& separations() const { return separations_; }
   const std::vector<TimelineEntry>& timeline() const { return timeline_; }
 
@@ -49,7 +50,7 @@ class VehicleEvents {
   double orbit_perigee_altitude = 100e3;
 
  private:
-  enum Fixed { impact, apogee, altitude_up, altitude_down, mach_up, mach_down, load, schedule, kFixed };
+  enum Fixed { impact, apogee, altitude_up, altitude_down, mach_up, mach_down, load, schedule, fts, insertion, kFixed };
   struct Scheduled {
     double t;
     int kind;  // 0 corner (restart only), 1 ignition, 2 cutoff, 3 jettison, 4 failure onset
@@ -59,6 +60,7 @@ class VehicleEvents {
   void cut_off(std::size_t motor, double t, const VehicleState& x);
   void jettison(std::size_t element, double t, VehicleState& x);
   bool all_burned_out() const;
+  bool last_stage_burning() const;  ///< a motor burns and no ignition is still to come
   const mission::EventAir& air(double t, const VehicleState& x) const {
     return air_.at(system_->environment(), t, rigid_part(x));
   }
@@ -74,7 +76,7 @@ class VehicleEvents {
   std::size_t next_ = 0;
   std::vector<Separation> separations_;
   std::vector<TimelineEntry> timeline_;
-  bool impacted_ = false, in_orbit_ = false;
+  bool impacted_ = false, in_orbit_ = false, terminated_ = false;
 };
 
 /// Perigee and apogee altitudes (m above the equatorial radius a) of the osculating two-body

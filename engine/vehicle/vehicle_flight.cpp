@@ -77,6 +77,7 @@ VehicleRunResult fly_vehicle(std::shared_ptr<const dynamics::Environment> env,
   out.impacted = events.impacted();
   out.in_orbit = events.in_orbit();
   out.broken_up = events.broken_up();
+  out.terminated = events.terminated();
   out.final_state = o.x;
   out.final_time = o.t;
   try {

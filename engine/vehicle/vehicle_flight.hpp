@@ -29,6 +29,7 @@ struct VehicleRunResult {
   propagation::Status status = propagation::Status::completed;
   std::string reason;
   bool impacted = false, in_orbit = false, broken_up = false;
+  bool terminated = false;  ///< the breakup was the flight termination system's
   std::vector<TimelineEntry> timeline;
   std::vector<VehicleSample> history;
   std::vector<DebrisResult> debris;

@@ -64,6 +64,16 @@ struct VehicleModel {
   bool jet_damping = false;
   aero::CpOption cp;  ///< Barrowman, or the thesis's one calibre aft of the CM
   double drag_scale = 1.0;  ///< multiplies every body's axial-force coefficient C_A (a dispersion)
+  /// Pa rad: the structure fails (the vehicle breaks up) when q times the total angle of attack
+  /// exceeds this, in any flight; a breakup failure mode may set a lower limit of its own.
+  double structural_q_alpha_limit = kNever;
+  /// rad/s: the flight termination system destroys a vehicle whose body rate exceeds this (a
+  /// tumbling vehicle is terminated; the pieces are the breakup fragments).
+  double fts_rate_limit = kNever;
+  /// m: closed-loop insertion: during the last stage's burn the motors cut off when the
+  /// osculating perigee altitude (above the equatorial radius) reaches this, so dispersed flights
+  /// burn what they need of the stage's reserve. Infinite: burn to depletion or curve end.
+  double cutoff_perigee_altitude = kNever;
   Failure failure;    ///< the off-nominal event of this flight, if any
   double pad_height = 0.0;  ///< m: station of the aft-most point (the vehicle stands on it)
 };

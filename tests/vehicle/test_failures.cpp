@@ -19,6 +19,10 @@ test::Launch with_failure(const vehicle::Failure& f) {
   test::Launch l = base;
   vehicle::VehicleModel m = *base.model;
   m.failure = f;
+  // Each mode's own physics: the structural limit and the flight termination system, which end
+  // most failed flights early, are tested on their own below.
+  m.structural_q_alpha_limit = vehicle::kNever;
+  m.fts_rate_limit = vehicle::kNever;
   l.model = std::make_shared<const vehicle::VehicleModel>(m);
   return l;
 }

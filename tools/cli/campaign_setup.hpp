@@ -9,6 +9,7 @@ namespace fp::cli {
 inline scenarios::CampaignContext campaign_context(const config::CampaignSpec& spec) {
   scenarios::CampaignContext ctx = scenarios::campaign_context(spec.mission);
   ctx.integrator = spec.integrator;
+  ctx.max_time = spec.max_time;
   ctx.dispersions = spec.dispersions;
   ctx.failures = spec.failures;
   ctx.fragments = spec.fragments;

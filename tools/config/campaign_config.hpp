@@ -39,6 +39,9 @@ struct CampaignSpec {
   /// The integrator of the campaign's flights: the mission's, with the campaign's
   /// `integrator` keys on top (campaigns can afford looser tolerances than a single trajectory).
   propagation::Settings integrator;
+  /// s: when the vehicle's flight ends if nothing lands or reaches orbit; a suborbital coast
+  /// needs longer than the nominal's ascent. 0: the mission's max_time.
+  double max_time = 0.0;
   scenarios::FailureModel failures;
   std::vector<scenarios::FragmentClass> fragments;
   scenarios::DispersionSet dispersions;

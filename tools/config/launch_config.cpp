@@ -68,6 +68,8 @@ void read_guidance(std::optional<MapReader> om, vehicle::VehicleModel& v) {
       v.guidance.turn_end = m.number_or("turn_end", 1e300, Range::positive());
       if (v.guidance.turn_end <= v.guidance.turn_start) m.fail("turn_end", "must be after turn_start");
     }
+    if (m.has("cutoff_perigee_altitude"))
+      v.cutoff_perigee_altitude = m.number("cutoff_perigee_altitude", Range::positive());
     v.gains.natural_frequency = m.number_or("natural_frequency", 1.0, Range{0.0, 50.0, true, false});
     v.gains.damping = m.number_or("damping", 0.7, Range{0.0, 5.0, true, false});
   }
@@ -194,6 +196,14 @@ vehicle::LaunchSpec parse_launch(const std::string& text, const std::string& fil
                                ? aero::CpMethod::one_calibre
                                : aero::CpMethod::barrowman;
   spec.vehicle.drag_scale = v.number_or("drag_scale", 1.0, Range{0.0, 10.0, true, false});
+  if (auto s = v.optional_map("structure")) {
+    spec.vehicle.structural_q_alpha_limit = s->number("q_alpha_limit_kpa_deg", Range::positive()) * 1e3 * kDeg;
+    s->finish();
+  }
+  if (auto f = v.optional_map("fts")) {
+    spec.vehicle.fts_rate_limit = f->number("max_rate_dps", Range::positive()) * kDeg;
+    f->finish();
+  }
   read_guidance(v.optional_map("guidance"), spec.vehicle);
   read_tvc(v.optional_map("tvc"), spec.vehicle);
   double aft = 0.0;

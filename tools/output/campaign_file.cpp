@@ -43,7 +43,7 @@ void write_campaign(const std::string& path, const CampaignHeader& h,
 
     std::vector<double> run, mode, ftime, frac, az, rate, steps, rhs, wall, dispersed;
     std::vector<std::string> mode_name, kind, status, end, reason;
-    std::vector<double> irun, ibody_id, it, ilat, ilon, ipos, ispeed, ifpa, imass, ike, ibeta;
+    std::vector<double> irun, ibody_id, it, ilat, ilon, ipos, ispeed, ifpa, imass, ike, ibeta, iarea;
     std::vector<std::string> ibody, iname;
     for (const auto& [id, r] : runs) {
       run.push_back(static_cast<double>(id));
@@ -78,6 +78,7 @@ void write_campaign(const std::string& path, const CampaignHeader& h,
         imass.push_back(im.mass);
         ike.push_back(im.kinetic_energy);
         ibeta.push_back(im.ballistic_coefficient);
+        iarea.push_back(im.area);
       }
     }
     const std::size_t n = run.size(), m = irun.size();
@@ -116,6 +117,8 @@ void write_campaign(const std::string& path, const CampaignHeader& h,
     write_matrix(ig, "mass", imass, m, 1, "kg", "mass of the body");
     write_matrix(ig, "kinetic_energy", ike, m, 1, "J", "Earth-relative kinetic energy at impact");
     write_matrix(ig, "ballistic_coefficient", ibeta, m, 1, "kg/m^2", "m / (C_D A); 0 for the intact vehicle");
+    write_matrix(ig, "area", iarea, m, 1, "m^2",
+                 "reference area of the body: its fragment class's, its debris reference area, or the vehicle's frontal area");
   } catch (const H5::Exception& e) {
     throw std::runtime_error(path + ": cannot write HDF5 file (" + e.getDetailMsg() + ")");
   }

@@ -9,7 +9,7 @@
 ///                wall_time; dispersed (runs x columns) and dispersed_columns if the campaign
 ///                disperses anything
 ///   /impacts     run, body, body_id, body_name, time, latitude, longitude, position_g, speed,
-///                flight_path_angle, mass, kinetic_energy, ballistic_coefficient
+///                flight_path_angle, mass, kinetic_energy, ballistic_coefficient, area
 #include <map>
 #include <string>
 
