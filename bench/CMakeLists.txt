@@ -13,3 +13,8 @@ target_link_libraries(bench_ballistic PRIVATE fp_config fp_mission fp_gravity)
 # Cost of a whole launch with its debris. Usage: bench_launch <launch config> <EGM96.cof>
 add_executable(bench_launch bench_launch.cpp)
 target_link_libraries(bench_launch PRIVATE fp_config fp_vehicle fp_gravity)
+
+# Cost of footprint analyze for 10 000 and 100 000 synthetic impacts, step by step.
+# Usage: bench_analysis <population.asc> [out.h5]
+add_executable(bench_analysis bench_analysis.cpp)
+target_link_libraries(bench_analysis PRIVATE fp_assessment fp_output)

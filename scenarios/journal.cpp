@@ -117,14 +117,58 @@ std::map<std::uint64_t, RunRecord> read_journal(const std::string& path) {
   return out;
 }
 
+std::map<std::uint64_t, std::uint64_t> index_journal(const std::string& path) {
+  std::map<std::uint64_t, std::uint64_t> out;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return out;
+  std::string line;
+  std::uint64_t offset = 0;
+  while (std::getline(in, line)) {
+    const std::uint64_t start = offset;
+    offset += line.size() + 1;
+    if (in.eof()) break;  // no newline: a torn last line
+    line += '\n';
+    RunRecord r;
+    if (parse_journal_line(line, r)) out[r.run] = start;
+  }
+  return out;
+}
+
+void for_each_record(const std::string& path, const std::map<std::uint64_t, std::uint64_t>& index,
+                     const std::function<void(const RunRecord&)>& f) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read the journal");
+  std::string line;
+  for (const auto& [id, offset] : index) {
+    in.seekg(static_cast<std::streamoff>(offset));
+    RunRecord r;
+    if (!std::getline(in, line) || !parse_journal_line(line + '\n', r) || r.run != id)
+      throw std::runtime_error(path + ": the journal changed while it was being read (run " + std::to_string(id) + ")");
+    f(r);
+  }
+}
+
 JournalWriter::JournalWriter(const std::string& path) : path_(path) {
-  // Cut a torn last line (a kill in the middle of a write) before appending.
+  // Cut a torn last line (a kill in the middle of a write) before appending: find the last
+  // newline from the end, without reading the whole journal.
   if (std::filesystem::exists(path)) {
-    std::ifstream in(path, std::ios::binary);
-    std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto last = all.find_last_of('\n');
-    const std::size_t keep = last == std::string::npos ? 0 : last + 1;
-    if (keep != all.size()) std::filesystem::resize_file(path, keep);
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    const std::uint64_t size = static_cast<std::uint64_t>(in.tellg());
+    std::uint64_t keep = 0;
+    char block[4096];
+    for (std::uint64_t end = size; end > 0 && keep == 0;) {
+      const std::uint64_t begin = end > sizeof block ? end - sizeof block : 0;
+      in.seekg(static_cast<std::streamoff>(begin));
+      in.read(block, static_cast<std::streamsize>(end - begin));
+      for (std::uint64_t i = end - begin; i-- > 0;)
+        if (block[i] == '\n') {
+          keep = begin + i + 1;
+          break;
+        }
+      end = begin;
+    }
+    in.close();
+    if (keep != size) std::filesystem::resize_file(path, keep);
   }
   file_ = std::fopen(path.c_str(), "ab");
   if (!file_) throw std::runtime_error(path + ": cannot open the journal (" + std::strerror(errno) + ")");

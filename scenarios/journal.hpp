@@ -5,6 +5,7 @@
 /// ignores; `--resume` flies the runs that have no line. The HDF5 results file is written from
 /// the journal, in run order, so resumed and uninterrupted campaigns give identical files.
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -19,6 +20,13 @@ bool parse_journal_line(const std::string& line, RunRecord& r);
 
 /// All complete runs of a journal file (empty if it does not exist), by run id.
 std::map<std::uint64_t, RunRecord> read_journal(const std::string& path);
+
+/// Where each complete run's line starts (byte offset), by run id; torn or malformed lines are
+/// left out. Small (16 bytes a run), so a campaign of any size is written in flat memory.
+std::map<std::uint64_t, std::uint64_t> index_journal(const std::string& path);
+/// Calls `f` with each indexed record, in run order, parsing one line at a time.
+void for_each_record(const std::string& path, const std::map<std::uint64_t, std::uint64_t>& index,
+                     const std::function<void(const RunRecord&)>& f);
 
 /// Appends lines; flush() makes them durable (fflush + fsync).
 class JournalWriter {

@@ -1,18 +1,30 @@
 #!/usr/bin/env bash
 # The main job on the bundled default: builds, flies the guided Delta II ascent
 # (configs/delta2-ascent.yaml: event timeline, orbit, dropped stages to impact; HDF5 history),
-# then a short version of the failure campaign (configs/campaign-delta2-failures.yaml) into
-# results/. Usage: tools/run.sh [RUNS]   (default 200 campaign runs)
+# then a short version of the failure campaign (configs/campaign-delta2-failures.yaml), its
+# footprint analysis (configs/analysis-delta2.yaml, synthetic population), the KML / GeoJSON /
+# CSV exports and the HTML report, all into results/.
+# Usage: tools/run.sh [RUNS]   (default 500 campaign runs, about a minute on 2 cores)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/tools/build.sh"
-mkdir -p "$root/results"
+out="$root/results"
+mkdir -p "$out"
 fp="$root/build/tools/cli/footprint"
-"$fp" simulate "$root/configs/delta2-ascent.yaml" --out "$root/results/delta2-ascent.h5"
+"$fp" simulate "$root/configs/delta2-ascent.yaml" --out "$out/delta2-ascent.h5"
 echo
-runs=${1:-200}
-rm -f "$root/results/campaign-delta2-failures.h5" "$root/results/campaign-delta2-failures.h5.journal"
-"$fp" run "$root/configs/campaign-delta2-failures.yaml" --runs "$runs" \
-  --out "$root/results/campaign-delta2-failures.h5"
-echo "results: $root/results/delta2-ascent.h5 (trajectory) and $root/results/campaign-delta2-failures.h5"
-echo "(runs and impacts tables; inspect with h5ls -r, or h5py)"
+runs=${1:-500}
+rm -f "$out/campaign-delta2-failures.h5" "$out/campaign-delta2-failures.h5.journal"
+"$fp" run "$root/configs/campaign-delta2-failures.yaml" --runs "$runs" --out "$out/campaign-delta2-failures.h5"
+echo
+rm -rf "$out/report"
+"$fp" report "$out/campaign-delta2-failures.h5" --out "$out/report" --analysis-config "$root/configs/analysis-delta2.yaml"
+"$fp" export "$out/report/analysis.h5" --kml "$out/footprint.kml" --geojson "$out/footprint.geojson" \
+  --csv "$out/impacts.csv"
+echo
+echo "results in $out:"
+echo "  report/index.html                 the footprint report (open it in a browser)"
+echo "  campaign-delta2-failures.h5       runs, impacts, nominal with IIP trace, histories (h5ls -r)"
+echo "  report/analysis.h5                footprint statistics, probability grids, Ec, IIP"
+echo "  footprint.kml / .geojson / impacts.csv   for Google Earth, QGIS, a spreadsheet"
+echo "  delta2-ascent.h5                  the nominal ascent's full history"

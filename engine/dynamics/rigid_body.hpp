@@ -28,7 +28,7 @@ inline void rigid_body_derivative(const State& x, const Wrench& wrench,
 }
 
 /// Renormalises the quaternion in place when its norm has drifted; true if it changed.
-inline bool renormalize_quaternion(State& x, double tolerance = 1e-12) {
+inline bool renormalize_quaternion(State& x, double tolerance = 1e-6) {
   const double n = x.segment<4>(idx::quaternion).norm();
   if (std::abs(n - 1.0) <= tolerance) return false;
   x.segment<4>(idx::quaternion) /= n;

@@ -84,14 +84,17 @@ Outcome<State> propagate_with(Driver& drv, const Sys& sys, Events& events, Obser
     out.x = x;
     return out;
   };
-  auto restart = [&](double t, const State& x) {
-    drv.initialize(csys, x, t, std::min(s.initial_step, s.max_step));
+  // After an event the stepper restarts with the step it was taking (most events are kinks of a
+  // smooth flight: a table knot, a thrust-curve corner); a real jump (a jettison) makes it
+  // reject that step once and shrink, which costs less than climbing back from initial_step.
+  auto restart = [&](double t, const State& x, double dt) {
+    drv.initialize(csys, x, t, std::clamp(dt, std::min(s.initial_step, s.max_step), s.max_step));
     for (int i = 0; i < n_events; ++i) g_prev[i] = events.g(i, t, x);
   };
   try {
     if (!x0.allFinite()) return fail(Status::nan_state, "initial state is not finite", t0, x0);
     if constexpr (requires { events.initialize(t0, x0); }) events.initialize(t0, x0);
-    restart(t0, x0);
+    restart(t0, x0, s.initial_step);
     double t_last = t0;
     while (true) {
       if (out.steps >= s.max_steps)
@@ -171,7 +174,7 @@ Outcome<State> propagate_with(Driver& drv, const Sys& sys, Events& events, Obser
           out.final_event = ev;
           return out;
         }
-        restart(tc, xc);  // a discontinuity: the stepper starts afresh
+        restart(tc, xc, drv.dt());  // a discontinuity: the stepper starts afresh
         xa = xc;
         t_last = tc;
         restarted = true;

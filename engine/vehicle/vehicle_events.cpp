@@ -11,7 +11,7 @@ namespace {
 enum Kind { corner = 0, ignition = 1, cutoff = 2, jettison_kind = 3, failure_kind = 4 };
 
 Eigen::Matrix3d c_ib(const dynamics::Environment& env, const VehicleState& x) {
-  return (frames::dcm_from_quaternion(x.segment<4>(dynamics::idx::quaternion)) * env.c_vi).transpose();
+  return (frames::dcm_from_quaternion(x.segment<4>(dynamics::idx::quaternion).normalized()) * env.c_vi).transpose();
 }
 }  // namespace
 

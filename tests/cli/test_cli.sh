@@ -36,7 +36,8 @@ check "campaign runs" "$fp run $camp --out $tmp/full.h5 --runs 40 --threads 2 --
 sleep 2; kill -9 "$(cat $tmp/pid)" 2>/dev/null || true; wait
 check "a second start without --resume refuses to overwrite" "! $fp run $camp --out $tmp/cut.h5 --runs 40 --quiet 2>/dev/null"
 check "--resume completes the killed campaign" "$fp run $camp --out $tmp/cut.h5 --runs 40 --threads 1 --resume --quiet > /dev/null"
-same() { diff <(h5dump -d "$1" -y "$2" | tail -n +2) <(h5dump -d "$1" -y "$3" | tail -n +2) > /dev/null; }
+# The same values (and attributes) in two files; the storage layout (extendible or not) may differ.
+same() { diff <(h5dump -d "$1" -y "$2" | tail -n +2 | grep -v DATASPACE) <(h5dump -d "$1" -y "$3" | tail -n +2 | grep -v DATASPACE) > /dev/null; }
 for d in /impacts/position_g /impacts/body_name /runs/end /runs/failure_time /runs/dispersed; do
   check "resumed = uninterrupted: $d" "same $d $tmp/full.h5 $tmp/cut.h5"
 done

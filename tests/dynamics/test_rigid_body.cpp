@@ -60,7 +60,9 @@ TEST_CASE("an asymmetric tumbling body with products of inertia keeps H and ener
     if (first) h0 = h, first = false;
     CHECK((h - h0).norm() / h0.norm() < 1e-7);
     CHECK(0.5 * w.dot(in * w) == Approx(e0).epsilon(1e-7));
-    CHECK(smp.x.segment<4>(dynamics::idx::quaternion).norm() == Approx(1.0).epsilon(1e-9));
+    // The models read the normalised quaternion; the stepper renormalises it (a restart) only
+    // once its norm has drifted by more than the 1e-6 of renormalize_quaternion.
+    CHECK(std::abs(smp.x.segment<4>(dynamics::idx::quaternion).norm() - 1.0) <= 1e-6);
   }
 }
 

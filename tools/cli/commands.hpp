@@ -10,4 +10,8 @@ int gravity(const std::vector<std::string>& args);
 int run(const std::vector<std::string>& args);
 int replay(const std::vector<std::string>& args);
 int merge(const std::vector<std::string>& args);
+int analyze(const std::vector<std::string>& args);
+/// `footprint export` (export is a C++ keyword).
+int export_files(const std::vector<std::string>& args);
+int report(const std::vector<std::string>& args);
 }  // namespace fp::cli

@@ -1,4 +1,4 @@
-/// footprint: the command-line tool. Subcommands: simulate, validate, gravity, run, replay, merge.
+/// footprint: the command-line tool. Subcommands: simulate, validate, gravity, run, replay, merge, analyze, export, report.
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -19,7 +19,11 @@ void usage(std::ostream& o) {
        "  run CAMPAIGN.yaml --out RESULTS.h5 [--runs N] [--threads N] [--shard k/N] [--resume]\n"
        "                                                              a Monte Carlo campaign\n"
        "  replay RESULTS.h5 RUN_ID --out RUN.h5                       re-fly one run, full history\n"
-       "  merge OUT.h5 SHARD.h5 ...                                   join the shards of a campaign\n\n"
+       "  merge OUT.h5 SHARD.h5 ...                                   join the shards of a campaign\n"
+       "  analyze RESULTS.h5 [--config ANALYSIS.yaml] --out ANALYSIS.h5\n"
+       "                                                              footprints, Ec, risk, IIP crossings\n"
+       "  export ANALYSIS.h5 [--kml F] [--geojson F] [--csv F]        map layers for GIS tools\n"
+       "  report RESULTS.h5 --out DIR [--analysis ANALYSIS.h5]       the analyst's HTML report\n\n"
        "`footprint COMMAND --help` describes each command.\n";
 }
 
@@ -43,6 +47,9 @@ int main(int argc, char** argv) {
     if (cmd == "run") return fp::cli::run(args);
     if (cmd == "replay") return fp::cli::replay(args);
     if (cmd == "merge") return fp::cli::merge(args);
+    if (cmd == "analyze") return fp::cli::analyze(args);
+    if (cmd == "export") return fp::cli::export_files(args);
+    if (cmd == "report") return fp::cli::report(args);
     std::cerr << "footprint: unknown command '" << cmd << "'\n\n";
     usage(std::cerr);
     return 2;

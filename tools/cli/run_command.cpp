@@ -40,7 +40,7 @@ std::string campaign_key(const std::string& spec, const std::string& mission, st
 /// The nominal trajectory with its IIP trace, and the whole flight of the selected runs, each
 /// re-flown from (seed, run) and checked against the record the campaign kept.
 void record_histories(const std::string& out, const config::RecordSpec& rs, const scenarios::CampaignContext& ctx,
-                      const std::map<std::uint64_t, scenarios::RunRecord>& records) {
+                      const std::string& journal, const std::map<std::uint64_t, std::uint64_t>& index) {
   H5::Exception::dontPrint();
   try {
     H5::H5File f(out, H5F_ACC_RDWR);
@@ -64,15 +64,18 @@ void record_histories(const std::string& out, const config::RecordSpec& rs, cons
       }
       output::write_nominal(f, flight, trace);
     }
-    for (const auto& [id, rec] : records) {
-      if (!rs.selected(id)) continue;
+    std::map<std::uint64_t, std::uint64_t> selected;
+    for (const auto& [id, offset] : index)
+      if (rs.selected(id)) selected.emplace(id, offset);
+    scenarios::for_each_record(journal, selected, [&](const scenarios::RunRecord& rec) {
+      const std::uint64_t id = rec.run;
       scenarios::RunFlight flight;
       const scenarios::RunRecord again = scenarios::fly_run(ctx, id, &flight, rs.sample_interval);
       const bool same = scenarios::same_outcome(again, rec);
       if (!same) std::fprintf(stderr, "warning: run %llu re-flown for its history differs from its record\n",
                               static_cast<unsigned long long>(id));
       output::write_run_history(f, again, flight, {rs.vehicle, rs.elements, rs.fragments}, same);
-    }
+    });
   } catch (const H5::Exception& e) {
     throw std::runtime_error(out + ": cannot add the histories (" + e.getDetailMsg() + ")");
   }
@@ -139,7 +142,7 @@ int run(const std::vector<std::string>& args) {
     std::getline(in, first);
     if (first != "H\t" + key)
       throw std::runtime_error(journal_path + " belongs to another campaign (different spec, mission, runs, seed or shard)");
-    for (const auto& [id, r] : scenarios::read_journal(journal_path)) done.insert(id);
+    for (const auto& [id, offset] : scenarios::index_journal(journal_path)) done.insert(id);
   } else {
     std::ofstream(journal_path) << "H\t" << key << "\n";
   }
@@ -163,14 +166,17 @@ int run(const std::vector<std::string>& args) {
     summary = scenarios::run_campaign(ctx, ro, done, journal, g_stop, report);
   }
   if (!quiet) std::fprintf(stderr, "\n");
-  const auto records = scenarios::read_journal(journal_path);
+  // The results file is written from the journal in run order, a block at a time.
+  const auto index = scenarios::index_journal(journal_path);
   output::CampaignHeader h{spec.name, doc.text, spec.mission_document.text, spec.mission_path,
                            spec.seed, spec.runs, ro.shard, ro.shard_count, spec.dispersions.columns()};
-  output::write_campaign(out, h, records);
-  record_histories(out, spec.record, ctx, records);
+  output::write_campaign(out, h, index.size(), [&](const std::function<void(const scenarios::RunRecord&)>& f) {
+    scenarios::for_each_record(journal_path, index, f);
+  });
+  record_histories(out, spec.record, ctx, journal_path, index);
   const double rate = summary.progress.elapsed > 0 ? summary.progress.done / summary.progress.elapsed : 0.0;
   std::printf("%s: %zu runs in the results (%llu flown now in %.1f s, %.1f runs/s, %.0f steps and %.0f RHS evaluations per run)\n",
-              out.c_str(), records.size(), static_cast<unsigned long long>(summary.progress.done), summary.progress.elapsed,
+              out.c_str(), index.size(), static_cast<unsigned long long>(summary.progress.done), summary.progress.elapsed,
               rate, summary.progress.done ? double(summary.steps) / summary.progress.done : 0.0,
               summary.progress.done ? double(summary.rhs_evaluations) / summary.progress.done : 0.0);
   if (summary.interrupted) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "output/h5_helpers.hpp"
+#include "output/h5_table.hpp"
 #include "output/version.hpp"
 #include "vehicle/failure.hpp"
 
@@ -23,8 +24,8 @@ const char* body_name(scenarios::Impact::Body b) {
 
 }  // namespace
 
-void write_campaign(const std::string& path, const CampaignHeader& h,
-                    const std::map<std::uint64_t, scenarios::RunRecord>& runs) {
+void write_campaign(const std::string& path, const CampaignHeader& h, std::size_t run_count,
+                    const RecordSource& records) {
   H5::Exception::dontPrint();
   try {
     H5::H5File f(path, H5F_ACC_TRUNC);
@@ -35,93 +36,106 @@ void write_campaign(const std::string& path, const CampaignHeader& h,
     write_attribute(root, "runs", static_cast<double>(h.runs));
     write_attribute(root, "shard", static_cast<double>(h.shard));
     write_attribute(root, "shard_count", static_cast<double>(h.shard_count));
-    write_attribute(root, "runs_done", static_cast<double>(runs.size()));
+    write_attribute(root, "runs_done", static_cast<double>(run_count));
     H5::Group spec = f.createGroup("/spec");
     write_attribute(spec, "campaign_yaml", h.campaign_yaml);
     write_attribute(spec, "mission_yaml", h.mission_yaml);
     write_attribute(spec, "mission_path", h.mission_path);
 
-    std::vector<double> run, mode, ftime, frac, az, rate, steps, rhs, wall, dispersed;
-    std::vector<std::string> mode_name, kind, status, end, reason;
-    std::vector<double> irun, ibody_id, it, ilat, ilon, ipos, ispeed, ifpa, imass, ike, ibeta, iarea;
-    std::vector<std::string> ibody, iname;
-    for (const auto& [id, r] : runs) {
-      run.push_back(static_cast<double>(id));
-      mode.push_back(r.mode);
-      mode_name.push_back(r.mode_name);
-      kind.push_back(vehicle::to_string(r.failure.kind));
-      ftime.push_back(r.failure.time);
-      frac.push_back(r.failure.thrust_fraction);
-      az.push_back(r.failure.hardover_azimuth * kDeg);
-      for (int i = 0; i < 3; ++i) rate.push_back(r.failure.rate_impulse[i]);
-      status.push_back(propagation::to_string(r.status));
-      end.push_back(r.end);
-      reason.push_back(r.reason);
-      steps.push_back(static_cast<double>(r.steps));
-      rhs.push_back(static_cast<double>(r.rhs_evaluations));
-      wall.push_back(r.wall_time);
-      if (r.dispersed.size() != h.dispersed_columns.size())
-        throw std::runtime_error("run " + std::to_string(id) + " has " + std::to_string(r.dispersed.size()) +
-                                 " dispersed values, the campaign " + std::to_string(h.dispersed_columns.size()));
-      dispersed.insert(dispersed.end(), r.dispersed.begin(), r.dispersed.end());
-      for (const auto& im : r.impacts) {
-        irun.push_back(static_cast<double>(id));
-        ibody.push_back(body_name(im.body));
-        ibody_id.push_back(im.body_id);
-        iname.push_back(im.body_name);
-        it.push_back(im.t);
-        ilat.push_back(im.latitude * kDeg);
-        ilon.push_back(im.longitude * kDeg);
-        for (int i = 0; i < 3; ++i) ipos.push_back(im.r_g[i]);
-        ispeed.push_back(im.speed);
-        ifpa.push_back(im.flight_path_angle * kDeg);
-        imass.push_back(im.mass);
-        ike.push_back(im.kinetic_energy);
-        ibeta.push_back(im.ballistic_coefficient);
-        iarea.push_back(im.area);
-      }
-    }
-    const std::size_t n = run.size(), m = irun.size();
-    H5::Group g = f.createGroup("/runs");
-    write_matrix(g, "run", run, n, 1, "1", "run id (its random streams derive from (seed, run))");
-    write_matrix(g, "mode", mode, n, 1, "1", "index of the failure mode in the campaign spec");
-    write_strings(g, "mode_name", mode_name, "failure mode name");
-    write_strings(g, "failure_kind", kind, "failure kind applied");
-    write_matrix(g, "failure_time", ftime, n, 1, "s", "failure onset after liftoff (inf: none)");
-    write_matrix(g, "thrust_fraction", frac, n, 1, "1", "remaining thrust fraction (partial loss)");
-    write_matrix(g, "hardover_azimuth", az, n, 1, "deg", "direction of a TVC hard-over in the gimbal plane");
-    write_matrix(g, "rate_impulse", rate, n, 3, "rad/s", "body-rate impulse of a tumble (B)");
-    write_strings(g, "status", status, "integration status");
-    write_strings(g, "end", end, "end condition: impact, orbit, breakup, end, or an error");
-    write_strings(g, "reason", reason, "why a failed run failed");
-    write_matrix(g, "steps", steps, n, 1, "1", "accepted steps, all bodies");
-    write_matrix(g, "rhs_evaluations", rhs, n, 1, "1", "right-hand-side evaluations, all bodies");
-    write_matrix(g, "wall_time", wall, n, 1, "s", "wall time of the run (not reproducible)");
-    if (!h.dispersed_columns.empty()) {
-      write_matrix(g, "dispersed", dispersed, n, h.dispersed_columns.size(), "as named",
-                   "the value applied to each dispersed parameter (columns: dispersed_columns; a key path in the "
-                   "base mission file's units, thrust.<motor>.scale/.stretch factors, wind.scale, wind.rotation in rad)");
+    H5Table runs(f.createGroup("/runs"));
+    const std::size_t run = runs.numeric("run", 1, "1", "run id (its random streams derive from (seed, run))");
+    const std::size_t mode = runs.numeric("mode", 1, "1", "index of the failure mode in the campaign spec");
+    const std::size_t mode_name = runs.text("mode_name", "failure mode name");
+    const std::size_t kind = runs.text("failure_kind", "failure kind applied");
+    const std::size_t ftime = runs.numeric("failure_time", 1, "s", "failure onset after liftoff (inf: none)");
+    const std::size_t frac = runs.numeric("thrust_fraction", 1, "1", "remaining thrust fraction (partial loss)");
+    const std::size_t az = runs.numeric("hardover_azimuth", 1, "deg", "direction of a TVC hard-over in the gimbal plane");
+    const std::size_t rate = runs.numeric("rate_impulse", 3, "rad/s", "body-rate impulse of a tumble (B)");
+    const std::size_t status = runs.text("status", "integration status");
+    const std::size_t end = runs.text("end", "end condition: impact, orbit, breakup, terminated (by the flight "
+                                             "termination system), end (still flying at max_time), or an error");
+    const std::size_t reason = runs.text("reason", "why a failed run failed");
+    const std::size_t steps = runs.numeric("steps", 1, "1", "accepted steps, all bodies");
+    const std::size_t rhs = runs.numeric("rhs_evaluations", 1, "1", "right-hand-side evaluations, all bodies");
+    const std::size_t wall = runs.numeric("wall_time", 1, "s", "wall time of the run (not reproducible)");
+    const std::size_t k = h.dispersed_columns.size();
+    const std::size_t dispersed =
+        k == 0 ? 0
+               : runs.numeric("dispersed", k, "as named",
+                              "the value applied to each dispersed parameter (columns: dispersed_columns; a key path in "
+                              "the base mission file's units, thrust.<motor>.scale/.stretch factors, wind.scale, "
+                              "wind.rotation in rad)");
+    if (k > 0) {
+      H5::Group g = f.openGroup("/runs");
       write_strings(g, "dispersed_columns", h.dispersed_columns, "names of the columns of dispersed");
     }
-    H5::Group ig = f.createGroup("/impacts");
-    write_matrix(ig, "run", irun, m, 1, "1", "run id");
-    write_strings(ig, "body", ibody, "vehicle, element (a jettisoned stage) or fragment");
-    write_matrix(ig, "body_id", ibody_id, m, 1, "1", "0 the vehicle, then elements, then fragments");
-    write_strings(ig, "body_name", iname, "vehicle, element or fragment class name");
-    write_matrix(ig, "time", it, m, 1, "s", "impact time after liftoff");
-    write_matrix(ig, "latitude", ilat, m, 1, "deg", "geodetic latitude of the impact");
-    write_matrix(ig, "longitude", ilon, m, 1, "deg", "longitude of the impact");
-    write_matrix(ig, "position_g", ipos, m, 3, "m", "ECEF position of the impact");
-    write_matrix(ig, "speed", ispeed, m, 1, "m/s", "Earth-relative impact speed");
-    write_matrix(ig, "flight_path_angle", ifpa, m, 1, "deg", "Earth-relative flight-path angle at impact");
-    write_matrix(ig, "mass", imass, m, 1, "kg", "mass of the body");
-    write_matrix(ig, "kinetic_energy", ike, m, 1, "J", "Earth-relative kinetic energy at impact");
-    write_matrix(ig, "ballistic_coefficient", ibeta, m, 1, "kg/m^2", "m / (C_D A); 0 for the intact vehicle");
-    write_matrix(ig, "area", iarea, m, 1, "m^2",
-                 "reference area of the body: its fragment class's, its debris reference area, or the vehicle's frontal area");
+    H5Table impacts(f.createGroup("/impacts"));
+    const std::size_t irun = impacts.numeric("run", 1, "1", "run id");
+    const std::size_t ibody = impacts.text("body", "vehicle, element (a jettisoned stage) or fragment");
+    const std::size_t ibody_id = impacts.numeric("body_id", 1, "1", "0 the vehicle, then elements, then fragments");
+    const std::size_t iname = impacts.text("body_name", "vehicle, element or fragment class name");
+    const std::size_t it = impacts.numeric("time", 1, "s", "impact time after liftoff");
+    const std::size_t ilat = impacts.numeric("latitude", 1, "deg", "geodetic latitude of the impact");
+    const std::size_t ilon = impacts.numeric("longitude", 1, "deg", "longitude of the impact");
+    const std::size_t ipos = impacts.numeric("position_g", 3, "m", "ECEF position of the impact");
+    const std::size_t ispeed = impacts.numeric("speed", 1, "m/s", "Earth-relative impact speed");
+    const std::size_t ifpa = impacts.numeric("flight_path_angle", 1, "deg", "Earth-relative flight-path angle at impact");
+    const std::size_t imass = impacts.numeric("mass", 1, "kg", "mass of the body");
+    const std::size_t ike = impacts.numeric("kinetic_energy", 1, "J", "Earth-relative kinetic energy at impact");
+    const std::size_t ibeta = impacts.numeric("ballistic_coefficient", 1, "kg/m^2", "m / (C_D A); 0 for the intact vehicle");
+    const std::size_t iarea = impacts.numeric(
+        "area", 1, "m^2", "reference area of the body: its fragment class's, its debris reference area, or the vehicle's frontal area");
+
+    records([&](const scenarios::RunRecord& r) {
+      if (r.dispersed.size() != k)
+        throw std::runtime_error("run " + std::to_string(r.run) + " has " + std::to_string(r.dispersed.size()) +
+                                 " dispersed values, the campaign " + std::to_string(k));
+      runs.put(run, static_cast<double>(r.run));
+      runs.put(mode, r.mode);
+      runs.put(mode_name, r.mode_name);
+      runs.put(kind, vehicle::to_string(r.failure.kind));
+      runs.put(ftime, r.failure.time);
+      runs.put(frac, r.failure.thrust_fraction);
+      runs.put(az, r.failure.hardover_azimuth * kDeg);
+      for (int i = 0; i < 3; ++i) runs.put(rate, r.failure.rate_impulse[i]);
+      runs.put(status, propagation::to_string(r.status));
+      runs.put(end, r.end);
+      runs.put(reason, r.reason);
+      runs.put(steps, static_cast<double>(r.steps));
+      runs.put(rhs, static_cast<double>(r.rhs_evaluations));
+      runs.put(wall, r.wall_time);
+      for (double v : r.dispersed) runs.put(dispersed, v);
+      runs.end_row();
+      for (const auto& im : r.impacts) {
+        impacts.put(irun, static_cast<double>(r.run));
+        impacts.put(ibody, std::string(body_name(im.body)));
+        impacts.put(ibody_id, im.body_id);
+        impacts.put(iname, im.body_name);
+        impacts.put(it, im.t);
+        impacts.put(ilat, im.latitude * kDeg);
+        impacts.put(ilon, im.longitude * kDeg);
+        for (int i = 0; i < 3; ++i) impacts.put(ipos, im.r_g[i]);
+        impacts.put(ispeed, im.speed);
+        impacts.put(ifpa, im.flight_path_angle * kDeg);
+        impacts.put(imass, im.mass);
+        impacts.put(ike, im.kinetic_energy);
+        impacts.put(ibeta, im.ballistic_coefficient);
+        impacts.put(iarea, im.area);
+        impacts.end_row();
+      }
+    });
+    runs.flush();
+    impacts.flush();
   } catch (const H5::Exception& e) {
     throw std::runtime_error(path + ": cannot write HDF5 file (" + e.getDetailMsg() + ")");
   }
+}
+
+void write_campaign(const std::string& path, const CampaignHeader& header,
+                    const std::map<std::uint64_t, scenarios::RunRecord>& runs) {
+  write_campaign(path, header, runs.size(), [&](const std::function<void(const scenarios::RunRecord&)>& f) {
+    for (const auto& [id, r] : runs) f(r);
+  });
 }
 
 }  // namespace fp::output

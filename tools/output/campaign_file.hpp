@@ -10,6 +10,7 @@
 ///                disperses anything
 ///   /impacts     run, body, body_id, body_name, time, latitude, longitude, position_g, speed,
 ///                flight_path_angle, mass, kinetic_energy, ballistic_coefficient, area
+#include <functional>
 #include <map>
 #include <string>
 
@@ -23,6 +24,13 @@ struct CampaignHeader {
   std::vector<std::string> dispersed_columns;  ///< scenarios::DispersionSet::columns()
 };
 
+/// Calls its argument with every record to write, in run order.
+using RecordSource = std::function<void(const std::function<void(const scenarios::RunRecord&)>&)>;
+
+/// Streams the records into the file (flat memory: a block of rows at a time).
+void write_campaign(const std::string& path, const CampaignHeader& header, std::size_t run_count,
+                    const RecordSource& records);
+/// The same from records in memory.
 void write_campaign(const std::string& path, const CampaignHeader& header,
                     const std::map<std::uint64_t, scenarios::RunRecord>& runs);
 

@@ -1,0 +1,48 @@
+# Range-safety analysis of configs/campaign-delta2-failures.yaml:
+#   footprint run configs/campaign-delta2-failures.yaml --out results/campaign-delta2-failures.h5
+#   footprint analyze results/campaign-delta2-failures.h5 --config configs/analysis-delta2.yaml \
+#     --out results/analysis-delta2.h5
+# The population grid is SYNTHETIC (made up, see population/make_synthetic_florida.py) and the
+# destruct lines and risk points are ILLUSTRATIVE: the casualty figures show the method, not the
+# risk of a real launch.
+analysis:
+  # The campaign's mode weights are relative probabilities given a flight (they sum to 1), so each
+  # run weighs 1 / N per flight.
+  probability_scale: 1.0
+  windows: [0, 64, 120, 263, 700]   # s: strap-on burn, to 120 s, to MECO, second stage
+  groupings: [class, [class, mode], [class, window]]
+  footprint:
+    sigma_levels: [1, 2, 3]
+    fractions: [0.5, 0.9, 0.99]
+    min_impacts_ellipse: 3
+    min_impacts_contour: 20
+    adequacy_confidence: 0.9
+  grid:
+    cell_size_deg: 0.1
+    margin_deg: 0.5
+  population:
+    file: population/synthetic-florida.asc
+    synthetic: true
+  casualty:
+    person_area: 0.36          # m^2, a standing person
+    min_kinetic_energy: 15     # J
+    collective_limit: 1.0e-4   # 14 CFR 450.101(a)(1)(i)
+    top_cells: 20
+  individual_risk:
+    limit: 1.0e-6              # 14 CFR 450.101(a)(1)(ii)
+    points:
+      - {name: Titusville, latitude_deg: 28.61, longitude_deg: -80.81}
+      - {name: Cocoa Beach, latitude_deg: 28.32, longitude_deg: -80.61}
+      - {name: Port Canaveral, latitude_deg: 28.41, longitude_deg: -80.62}
+      - {name: Orlando, latitude_deg: 28.54, longitude_deg: -81.38}
+  ship_hazard: {enabled: true, fraction: 0.97}   # 14 CFR 450.133
+  destruct_lines:
+    - name: north_limit
+      label: illustrative
+      points_deg: [[28.95, -80.6], [29.4, -79.5], [29.9, -77.5], [30.4, -75.0]]
+    - name: south_limit
+      label: illustrative
+      points_deg: [[28.05, -80.55], [27.6, -79.5], [27.1, -77.5], [26.6, -75.0]]
+    - name: downrange_gate_70w
+      label: "illustrative: a gate the nominal IIP is meant to cross"
+      points_deg: [[26.0, -70.0], [31.0, -70.0]]

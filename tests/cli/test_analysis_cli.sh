@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# End-to-end checks of `footprint analyze` and `footprint export`: a 100-run campaign of the
+# bundled Delta II failures, analysed with and without configs/analysis-delta2.yaml, exported to
+# KML, GeoJSON and CSV, and the KML and GeoJSON read back with GDAL's ogrinfo (Debian gdal-bin):
+# layer names, feature counts, the launch site's coordinate. Usage: test_analysis_cli.sh FOOTPRINT SOURCE_DIR
+set -euo pipefail
+fp=$1; src=$2; tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+pass=0; fail=0
+ok() { echo "ok: $1"; pass=$((pass+1)); }
+bad() { echo "FAILED: $1"; fail=$((fail+1)); }
+check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+command -v ogrinfo > /dev/null || { echo "FAILED: ogrinfo not found (tools/install-deps.sh installs gdal-bin)"; exit 1; }
+
+check "help exits 0" "$fp analyze --help > /dev/null && $fp export --help > /dev/null"
+check "a 100-run campaign" "$fp run $src/configs/campaign-delta2-failures.yaml --out $tmp/r.h5 --runs 100 --quiet > /dev/null"
+check "analyze with the defaults" "$fp analyze $tmp/r.h5 --out $tmp/d.h5 > $tmp/d.txt && grep -q 'no population grid' $tmp/d.txt"
+check "defaults: footprints, no casualty group" "h5ls $tmp/d.h5 > $tmp/ls.txt && grep -q groups $tmp/ls.txt && ! grep -q casualty $tmp/ls.txt"
+check "analyze with the bundled config" "$fp analyze $tmp/r.h5 --config $src/configs/analysis-delta2.yaml --out $tmp/a.h5 > $tmp/a.txt"
+check "Ec printed against the limit, population labelled synthetic" "grep -q 'Ec = .* vs the 14 CFR 450.101 limit 1e-04' $tmp/a.txt && grep -q 'SYNTHETIC' $tmp/a.txt"
+check "the IIP crosses the illustrative gate" "grep -q 'the nominal IIP crosses downrange_gate_70w' $tmp/a.txt"
+check "analysis file: layout and labels" "h5ls -r $tmp/a.h5 > $tmp/ls.txt && grep -q '/groups/ellipse_polygon' $tmp/ls.txt && grep -q '/casualty/top_casualties' $tmp/ls.txt && grep -q '/ship_hazard/contour_vertices' $tmp/ls.txt && grep -q '/grids/smoothed' $tmp/ls.txt && h5dump -a /casualty/population $tmp/a.h5 | grep -q synthetic && h5dump -a /groups/ellipse_semi_major/units $tmp/a.h5 | grep -q '\"m\"'"
+check "analysis file names its campaign and source" "h5dump -a /campaign_name $tmp/a.h5 | grep -q delta2-failures && h5dump -a /source_file $tmp/a.h5 | grep -q r.h5 && h5dump -a /spec/analysis_yaml $tmp/a.h5 | grep -q synthetic"
+sed -e 's/^  windows:/  windowz:/' -e "s|file: population/|file: $src/configs/population/|" $src/configs/analysis-delta2.yaml > $tmp/bad.yaml
+line=$(grep -n '^  windowz:' $tmp/bad.yaml | cut -d: -f1)
+check "bad analysis config: file:line and key" "! $fp analyze $tmp/r.h5 --config $tmp/bad.yaml --out $tmp/x.h5 2> $tmp/err.txt && grep -q \"bad.yaml:$line:3: analysis.windowz: unknown key\" $tmp/err.txt"
+check "not a results file" "! $fp analyze $tmp/a.h5 --out $tmp/x.h5 2> $tmp/err.txt && grep -q 'not a campaign results file' $tmp/err.txt"
+check "export without an output" "! $fp export $tmp/a.h5 2> /dev/null"
+check "export of a results file is refused" "! $fp export $tmp/r.h5 --kml $tmp/x.kml 2> $tmp/err.txt && grep -q 'not a footprint analysis file' $tmp/err.txt"
+check "export KML, GeoJSON, CSV" "$fp export $tmp/a.h5 --kml $tmp/a.kml --geojson $tmp/a.geojson --csv $tmp/a.csv > /dev/null"
+
+impacts=$(h5ls $tmp/a.h5/impacts/latitude | sed -E 's/.*\{([0-9]+)\}.*/\1/')
+site_lat=$(h5dump -a /nominal/site_latitude $tmp/a.h5 | sed -nE 's/.*\(0\): *([-0-9.e+]+).*/\1/p')
+site_lon=$(h5dump -a /nominal/site_longitude $tmp/a.h5 | sed -nE 's/.*\(0\): *([-0-9.e+]+).*/\1/p')
+ogrinfo -ro -al -so $tmp/a.kml > $tmp/kml.txt 2>&1
+layers=$(grep '^Layer name:' $tmp/kml.txt | sed 's/Layer name: //' | tr '\n' ' ')
+count() { awk -v l="$2" '/^Layer name:/ {n = $3} /^Feature Count:/ && n == l {print $3}' "$1"; }
+check "KML layers" "[ \"$layers\" = 'impacts ellipses contours ship_hazard iip_trace ground_track destruct_lines iip_crossings launch_site risk_points ' ]"
+check "KML impacts: one point per impact ($impacts)" "[ \"$(count $tmp/kml.txt impacts)\" = \"$impacts\" ]"
+check "KML one launch site, 4 risk points, 3 destruct lines, 1 IIP trace" "[ $(count $tmp/kml.txt launch_site) = 1 ] && [ $(count $tmp/kml.txt risk_points) = 4 ] && [ $(count $tmp/kml.txt destruct_lines) = 3 ] && [ $(count $tmp/kml.txt iip_trace) = 1 ]"
+near() { awk -v a="$1" -v b="$2" 'BEGIN { d = a - b; exit !(d < 1e-6 && d > -1e-6) }'; }
+point=$(ogrinfo -ro -al $tmp/a.kml launch_site 2>/dev/null | sed -nE 's/.*POINT Z? ?\(([-0-9.]+) ([-0-9.]+).*/\1 \2/p' | head -1)
+check "KML launch site at the first nominal sample ($site_lat, $site_lon)" "near ${point% *} $site_lon && near ${point#* } $site_lat"
+ogrinfo -ro -al -q $tmp/a.kml ellipses contours > $tmp/polygons.txt 2>&1
+check "KML ellipses and contours read as (multi)polygons" "[ \$(grep -Ec '^  (MULTI)?POLYGON' $tmp/polygons.txt) = \$((\$(count $tmp/kml.txt ellipses) + \$(count $tmp/kml.txt contours))) ]"
+check "KML is well-formed XML" "python3 -c 'import sys, xml.etree.ElementTree as E; E.parse(sys.argv[1])' $tmp/a.kml"
+ogrinfo -ro -al -so $tmp/a.geojson > $tmp/geojson.txt 2>&1
+total=$(awk '/^Feature Count:/ {s += $3} END {print s}' $tmp/kml.txt)
+check "GeoJSON: one layer holding every KML feature ($total)" "grep -q '^Layer name: footprint' $tmp/geojson.txt && [ \"$(count $tmp/geojson.txt footprint)\" = \"$total\" ]"
+point=$(ogrinfo -ro -al $tmp/a.geojson -where "layer='launch_site'" 2>/dev/null | sed -nE 's/.*POINT \(([-0-9.]+) ([-0-9.]+)\).*/\1 \2/p' | head -1)
+check "GeoJSON launch site, lon lat order" "near ${point% *} $site_lon && near ${point#* } $site_lat"
+ogrinfo -ro -al $tmp/a.geojson -where "layer='impacts'" > $tmp/impacts.txt 2>&1
+check "GeoJSON impacts carry class, mode, failure time and weight" "[ \$(grep -c '^  POINT' $tmp/impacts.txt) = $impacts ] && grep -q '^  class (String) = ' $tmp/impacts.txt && grep -q '^  mode (String) = ' $tmp/impacts.txt && grep -q '^  failure_time_s (Real) = [0-9]' $tmp/impacts.txt && grep -q '^  weight (Real) = 0.01$' $tmp/impacts.txt"
+check "GeoJSON is valid JSON with longitudes in [-180, 180]" "python3 -c 'import json, sys
+d = json.load(open(sys.argv[1]))
+def walk(c):
+    if isinstance(c[0], (int, float)): assert -180 <= c[0] <= 180 and -90 <= c[1] <= 90
+    else: [walk(x) for x in c]
+[walk(f[\"geometry\"][\"coordinates\"]) for f in d[\"features\"]]' $tmp/a.geojson"
+check "CSV: a header and one row per impact" "[ \$(wc -l < $tmp/a.csv) = \$((impacts + 1)) ] && head -1 $tmp/a.csv | grep -q '^run,class,mode,window,failure_time_s,impact_time_s,weight,latitude_deg,longitude_deg,kinetic_energy_J'"
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

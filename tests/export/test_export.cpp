@@ -1,0 +1,107 @@
+// KML, GeoJSON and CSV exports (tools/export/exports.hpp) of the tiny assessment: layers in
+// order, text escaped (the vehicle's name holds " & < > ,), rings closed and counter-clockwise,
+// lon,lat order, longitudes folded into [-180, 180], nulls for missing numbers. The CLI test
+// reads the files back with GDAL.
+#include <catch2/catch.hpp>
+
+#include <iterator>
+#include <numbers>
+#include <regex>
+#include <sstream>
+
+#include "../assessment/tiny_campaign.hpp"
+#include "export/exports.hpp"
+#include "export/features.hpp"
+#include "export/text.hpp"
+
+using namespace fp;
+
+TEST_CASE("text escaping and coordinates", "[export]") {
+  using namespace exports::detail;
+  CHECK(xml_escape("a<b>&\"c'") == "a&lt;b&gt;&amp;&quot;c&apos;");
+  CHECK(json_string("a\"b\\c\n\x01") == "\"a\\\"b\\\\c\\n\\u0001\"");
+  CHECK(json_number(INFINITY) == "null");
+  CHECK(json_number(0.125) == "0.125");
+  CHECK(csv_field("plain") == "plain");
+  CHECK(csv_field("a,\"b\"") == "\"a,\"\"b\"\"\"");
+  const double d = std::numbers::pi / 180;
+  CHECK(lon_lat({28.5 * d, 190 * d}, ",") == "-170.0000000,28.5000000");
+  CHECK(lon_lat({-10 * d, -80.25 * d}, " ", 2) == "-80.25 -10.00");
+}
+
+TEST_CASE("features: layers in order, oriented polygons", "[export]") {
+  const auto a = test::tiny_assessment();
+  const auto fs = exports::detail::features(a);
+  std::vector<std::string> layers;
+  for (const auto& f : fs)
+    if (layers.empty() || layers.back() != f.layer) layers.push_back(f.layer);
+  CHECK(layers == std::vector<std::string>{"impacts", "ellipses", "iip_trace", "ground_track", "destruct_lines",
+                                           "iip_crossings", "launch_site", "risk_points"});
+  std::size_t ellipses = 0;
+  for (const auto& f : fs)
+    if (f.layer == "ellipses") {
+      ++ellipses;
+      REQUIRE(f.polygons.size() == 1);
+      const auto& r = f.polygons[0][0];
+      double area = 0;
+      for (std::size_t k = 0; k < r.size(); ++k)
+        area += r[k].longitude * r[(k + 1) % r.size()].latitude - r[(k + 1) % r.size()].longitude * r[k].latitude;
+      CHECK(area > 0);
+    }
+  CHECK(ellipses == 9);  // 3 sigma levels of the panel's 3 groups (class, class+mode, class+window)
+}
+
+TEST_CASE("KML: folders, escaped names, closed rings", "[export]") {
+  const auto a = test::tiny_assessment();
+  std::ostringstream out;
+  exports::write_kml(out, a);
+  const std::string kml = out.str();
+  CHECK(kml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">", 0) == 0);
+  CHECK(kml.find("Rocket &quot;A&amp;B&quot; &lt;1&gt;, 2") != std::string::npos);
+  CHECK(kml.find("<1>") == std::string::npos);
+  CHECK(kml.find("<Folder><name>impacts</name>") < kml.find("<Folder><name>ellipses</name>"));
+  std::size_t placemarks = 0;
+  for (auto p = kml.find("<Placemark>"); p != std::string::npos; p = kml.find("<Placemark>", p + 1)) ++placemarks;
+  CHECK(placemarks == exports::detail::features(a).size());
+  const std::regex ring("<LinearRing><coordinates>([^<]*)</coordinates>");
+  std::size_t rings = 0;
+  for (auto it = std::sregex_iterator(kml.begin(), kml.end(), ring); it != std::sregex_iterator(); ++it, ++rings) {
+    std::istringstream coords((*it)[1].str());
+    std::vector<std::string> c{std::istream_iterator<std::string>(coords), std::istream_iterator<std::string>()};
+    REQUIRE(c.size() >= 4);
+    CHECK(c.front() == c.back());
+  }
+  CHECK(rings == 9);
+  CHECK(kml.find("<Point><coordinates>-80.5000000,28.5000000,0</coordinates></Point>") != std::string::npos);  // site
+  CHECK(kml.substr(kml.size() - 19) == "</Document>\n</kml>\n");
+}
+
+TEST_CASE("GeoJSON: one feature collection, lon,lat, nulls", "[export]") {
+  const auto a = test::tiny_assessment();
+  std::ostringstream out;
+  exports::write_geojson(out, a);
+  const std::string j = out.str();
+  CHECK(j.rfind("{\"type\":\"FeatureCollection\",\"name\":\"footprint\"", 0) == 0);
+  CHECK(j.find("\"class\":\"Rocket \\\"A&B\\\" <1>, 2\"") != std::string::npos);
+  CHECK(j.find("\"layer\":\"launch_site\",\"name\":\"launch site\"") != std::string::npos);
+  CHECK(j.find("\"coordinates\":[-80.5000000,28.5000000]") != std::string::npos);
+  CHECK(j.find("\"failure_time_s\":null") != std::string::npos);  // the nominal run's strap-ons
+  CHECK(j.find("NaN") == std::string::npos);
+  CHECK(j.find("inf") == std::string::npos);
+  std::size_t features = 0;
+  for (auto p = j.find("{\"type\":\"Feature\","); p != std::string::npos; p = j.find("{\"type\":\"Feature\",", p + 1)) ++features;
+  CHECK(features == exports::detail::features(a).size());
+}
+
+TEST_CASE("CSV: a header and one row per impact", "[export]") {
+  const auto a = test::tiny_assessment();
+  std::ostringstream out;
+  exports::write_csv(out, a);
+  std::istringstream in(out.str());
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  REQUIRE(lines.size() == 8);
+  CHECK(lines[0].rfind("run,class,mode,window,failure_time_s,impact_time_s,weight,latitude_deg,longitude_deg,kinetic_energy_J", 0) == 0);
+  CHECK(lines[1].rfind("0,strap_on,nominal,untimed,,100,0.125,28.5200000,-80.0300000,1000000,", 0) == 0);
+  CHECK(lines[3].rfind("1,\"Rocket \"\"A&B\"\" <1>, 2\",cutoff,\"[0, 60) s\",10,300,0.125,28.6200000,-79.0300000,", 0) == 0);
+}

@@ -1,0 +1,156 @@
+#pragma once
+/// \file
+/// A range-safety assessment of a campaign (DESIGN.md sect. 5): the impacts classified by body
+/// class, failure mode and failure-time window and weighted per flight; a footprint per group;
+/// impact probability grids per class; casualty expectation; individual risk; the 97 % ship
+/// hazard contours of normal-flight debris; the IIP trace against destruct lines. Plain values
+/// in SI and radians; tools/output/analysis_file.hpp writes them (in degrees) and reads back
+/// what the exports need. The statistics are fp_analysis's; this layer only groups and labels.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "analysis/casualty.hpp"
+#include "analysis/ellipse.hpp"
+#include "analysis/geo.hpp"
+#include "analysis/lat_lon_grid.hpp"
+#include "analysis/population.hpp"
+#include "analysis/probability_grid.hpp"
+#include "assessment/campaign_results.hpp"
+#include "assessment/settings.hpp"
+
+namespace fp::assessment {
+
+struct ClassInfo {
+  std::string name;   ///< body_name, numbered copies merged (strap_on_1.. -> strap_on)
+  std::string body;   ///< vehicle, element or fragment
+  std::size_t impacts = 0, runs = 0;
+  double casualty_area_override = 0;  ///< m^2; NaN: from each impact's area
+};
+
+struct ModeInfo {
+  int index = 0;  ///< in the campaign spec
+  std::string name, kind;
+  std::size_t runs = 0, impacts = 0;
+  /// A mode of kind none (the results file writes it "nominal"): its runs are normal flights.
+  bool normal_flight() const { return kind == "none" || kind == "nominal"; }
+};
+
+struct WindowInfo {
+  double start = 0, end = 0;  ///< s; both +inf for the untimed window
+  std::string label;          ///< "[0, 64) s", ..., "untimed"
+};
+
+/// One impact, classified and weighted.
+struct ImpactRecord {
+  std::uint64_t run = 0;
+  int cls = 0, mode = 0;  ///< indices into Assessment::classes / modes
+  int window = -1;        ///< index into Assessment::windows; -1: a failure time outside the bins
+  double failure_time = 0;  ///< s; +inf: none
+  double time = 0;          ///< s, impact
+  analysis::GeoPoint point;
+  double weight = 0;           ///< per flight: probability_scale / N
+  double kinetic_energy = 0;   ///< J
+  double mass = 0;             ///< kg
+  double casualty_area = 0;    ///< m^2
+  bool counted = false;        ///< kinetic_energy >= the energy cut
+  double downrange = 0, crossrange = 0;  ///< m vs the nominal ground track; NaN without one
+};
+
+/// A containment figure: an empirical contour or a k-sigma ellipse, with its adequacy.
+struct ContourResult {
+  double fraction = 0;           ///< stated containment p
+  double density_threshold = 0;  ///< weight per m^2
+  double area = 0;               ///< m^2
+  double confidence = 0;         ///< 1 - p^runs
+  std::vector<std::vector<analysis::GeoPoint>> rings;  ///< open rings (first vertex not repeated)
+  std::vector<int> parent;  ///< per ring: -1 an outer ring, else the ring it is a hole of
+};
+
+struct EllipseResult {
+  analysis::SigmaEllipse ellipse;       ///< semi-axes m, azimuth rad, containment
+  std::vector<analysis::GeoPoint> polygon;  ///< counter-clockwise, open
+  double observed = 0;    ///< weighted fraction of the group's impacts inside
+  double confidence = 0;  ///< 1 - containment^runs
+};
+
+struct GroupResult {
+  std::string grouping;  ///< Grouping::name()
+  std::string label;
+  int cls = -1, mode = -1, window = -1;  ///< -1: all
+  std::size_t count = 0, runs = 0;
+  double total_weight = 0, effective_count = 0;
+  analysis::GeoPoint mean;                    ///< mean impact point
+  bool has_covariance = false;                ///< count >= min_impacts_ellipse
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();  ///< m^2 (east, north) about the mean
+  std::vector<EllipseResult> ellipses;        ///< per sigma level (empty without covariance)
+  std::vector<ContourResult> contours;        ///< per fraction (empty below min_impacts_contour)
+  double min_downrange = 0, max_downrange = 0, min_crossrange = 0, max_crossrange = 0;  ///< m
+  std::vector<std::size_t> members;  ///< indices into Assessment::impacts (not written)
+};
+
+/// One population cell's share of Ec.
+struct CellShare {
+  analysis::GeoPoint centre;
+  double probability = 0;  ///< counted impact weight in the cell (smoothed: w A_c, m^2)
+  double density = 0;      ///< people per m^2
+  double casualties = 0;
+};
+
+struct CasualtyResult {
+  std::string population_file;
+  bool synthetic = false;
+  double total = 0, total_smoothed = 0;  ///< Ec per flight
+  std::vector<double> by_mode, by_mode_smoothed;      ///< per ModeInfo
+  std::vector<double> by_window, by_window_smoothed;  ///< per WindowInfo
+  std::vector<double> by_class, by_class_smoothed;    ///< per ClassInfo
+  std::vector<CellShare> top, top_smoothed;           ///< largest first
+  std::size_t counted = 0, skipped = 0;               ///< impacts at/above and below the energy cut
+};
+
+struct RiskResult {
+  std::string name;
+  analysis::GeoPoint point;
+  double risk = 0;  ///< individual probability of casualty per flight
+};
+
+struct CrossingResult {
+  bool crossed = false;
+  double time = 0;  ///< s of the nominal state whose IIP meets the line
+  analysis::GeoPoint point;
+};
+
+struct Assessment {
+  std::string source_file, campaign_name, software_version, campaign_yaml, mission_yaml;
+  std::uint64_t seed = 0, runs_planned = 0, runs = 0;  ///< runs: N of the weights
+  double run_weight = 0;  ///< probability_scale / N
+  Settings settings;
+
+  std::vector<ClassInfo> classes;
+  std::vector<ModeInfo> modes;
+  std::vector<WindowInfo> windows;
+  std::vector<ImpactRecord> impacts;
+  std::vector<GroupResult> groups;
+  std::vector<GroupResult> ship_hazard;  ///< one per class of normal-flight debris
+
+  analysis::LatLonGrid grid;
+  std::vector<analysis::ProbabilityGrid> raw;  ///< per class
+  std::vector<std::vector<double>> smoothed;   ///< per class, per cell
+
+  std::optional<CasualtyResult> casualty;                ///< with a population grid
+  std::optional<analysis::PopulationGrid> population;    ///< the grid used
+  std::vector<RiskResult> risk;
+
+  std::vector<TrackSample> iip, nominal;
+  std::vector<CrossingResult> crossings;  ///< per settings.destruct_lines
+};
+
+/// The whole assessment. Throws std::invalid_argument for results it cannot assess (no runs,
+/// a probability grid above settings.max_grid_cells).
+Assessment assess(const CampaignResults& results, const Settings& settings,
+                  const std::optional<analysis::PopulationGrid>& population = std::nullopt);
+
+}  // namespace fp::assessment

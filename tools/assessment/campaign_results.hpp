@@ -1,0 +1,57 @@
+#pragma once
+/// \file
+/// The parts of a campaign results file (tools/output/campaign_file.hpp) an assessment reads,
+/// as plain values: SI and radians (output::read_campaign_results converts the file's degrees).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fp::assessment {
+
+/// One row of /runs.
+struct RunRow {
+  std::uint64_t run = 0;
+  int mode = 0;              ///< index of the failure mode in the campaign spec
+  std::string mode_name;
+  std::string failure_kind;  ///< none, thrust_termination, ..., breakup
+  double failure_time = 0;   ///< s after liftoff; +inf when the run has none
+  std::string end;           ///< impact, orbit, breakup, end, or an error
+};
+
+/// One row of /impacts.
+struct ImpactRow {
+  std::uint64_t run = 0;
+  std::string body;          ///< vehicle, element or fragment
+  int body_id = 0;
+  std::string body_name;     ///< vehicle name, element name or fragment class name
+  double time = 0;           ///< s after liftoff
+  double latitude = 0;       ///< rad, geodetic
+  double longitude = 0;      ///< rad
+  double mass = 0;           ///< kg
+  double kinetic_energy = 0; ///< J, Earth-relative
+  double area = 0;           ///< m^2, reference area of the body
+};
+
+/// A time-tagged ground point of the nominal flight.
+struct TrackSample {
+  double time = 0;       ///< s
+  double latitude = 0;   ///< rad (NaN for an IIP in orbit)
+  double longitude = 0;  ///< rad
+  double altitude = 0;   ///< m above the ellipsoid (the vehicle track); IIP: 0
+  double impact_time = 0;  ///< s, IIP only: when a vacuum fall from that state would land
+};
+
+struct CampaignResults {
+  std::string source_file;     ///< path as given
+  std::string campaign_name;
+  std::string software_version;
+  std::string campaign_yaml, mission_yaml;
+  std::uint64_t seed = 0;
+  std::uint64_t runs_planned = 0;  ///< the campaign's run count (root attribute runs)
+  std::vector<RunRow> runs;        ///< N = runs.size() is the run count of the weights
+  std::vector<ImpactRow> impacts;
+  std::vector<TrackSample> nominal;  ///< /nominal/vehicle; empty if not recorded
+  std::vector<TrackSample> iip;      ///< /nominal/iip; empty if not recorded
+};
+
+}  // namespace fp::assessment

@@ -1,0 +1,85 @@
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include <tbb/parallel_for.h>
+
+#include "assessment/steps.hpp"
+
+namespace fp::assessment::detail {
+
+std::map<PartitionKey, std::vector<std::size_t>> partitions(const Assessment& a) {
+  std::map<PartitionKey, std::vector<std::size_t>> p;
+  for (std::size_t i = 0; i < a.impacts.size(); ++i)
+    p[{a.impacts[i].cls, a.impacts[i].mode, a.impacts[i].window}].push_back(i);
+  return p;
+}
+
+GridBounds grid_bounds(const Assessment& a) {
+  const Settings& s = a.settings;
+  if (s.grid_bounds) return *s.grid_bounds;
+  constexpr double pi = std::numbers::pi;
+  if (a.impacts.empty()) {  // a 1-cell grid at the launch site, or at (0, 0)
+    const double lat = a.nominal.empty() ? 0.0 : a.nominal.front().latitude;
+    const double lon = a.nominal.empty() ? 0.0 : a.nominal.front().longitude;
+    return {lat - s.grid_margin, lon - s.grid_margin, lat + s.grid_margin, lon + s.grid_margin};
+  }
+  double south = pi, north = -pi;
+  std::vector<double> lon;
+  for (const ImpactRecord& im : a.impacts) {
+    south = std::min(south, im.point.latitude);
+    north = std::max(north, im.point.latitude);
+    lon.push_back(std::remainder(im.point.longitude, 2 * pi));
+  }
+  // The longitude extent is the circle minus its largest gap between impacts (so a footprint
+  // across the antimeridian gives east < west).
+  std::sort(lon.begin(), lon.end());
+  double gap = lon.front() + 2 * pi - lon.back(), west = lon.front(), east = lon.back();
+  for (std::size_t k = 1; k < lon.size(); ++k)
+    if (lon[k] - lon[k - 1] > gap) gap = lon[k] - lon[k - 1], west = lon[k], east = lon[k - 1];
+  GridBounds b{std::max(south - s.grid_margin, -pi / 2), std::remainder(west - s.grid_margin, 2 * pi),
+               std::min(north + s.grid_margin, pi / 2), std::remainder(east + s.grid_margin, 2 * pi)};
+  if (gap <= 2 * s.grid_margin) b.east = b.west;  // the whole circle
+  return b;
+}
+
+void build_grids(Assessment& a) {
+  const Settings& s = a.settings;
+  const GridBounds b = grid_bounds(a);
+  a.grid = analysis::LatLonGrid::covering(b.south, b.west, b.north, b.east, s.grid_cell_size);
+  if (a.grid.size() > s.max_grid_cells)
+    throw std::invalid_argument("the probability grid would have " + std::to_string(a.grid.rows) + " x " +
+                                std::to_string(a.grid.cols) + " cells (more than " + std::to_string(s.max_grid_cells) +
+                                "): raise analysis.grid.cell_size_deg or set analysis.grid.bounds_deg");
+  const std::size_t nc = a.classes.size();
+  std::vector<std::vector<analysis::GeoPoint>> points(nc);
+  std::vector<std::vector<double>> weights(nc);
+  for (const ImpactRecord& im : a.impacts) {
+    points[im.cls].push_back(im.point);
+    weights[im.cls].push_back(im.weight);
+  }
+  for (std::size_t c = 0; c < nc; ++c) {
+    a.raw.push_back(analysis::raw_probability_grid(a.grid, points[c], weights[c]));
+    a.smoothed.emplace_back(a.grid.size(), 0.0);
+  }
+  // One task per class (its partitions in order, so the sums do not depend on the threads).
+  std::vector<std::vector<const std::vector<std::size_t>*>> by_class(nc);
+  const auto parts = partitions(a);
+  for (const auto& [key, members] : parts) by_class[static_cast<std::size_t>(std::get<0>(key))].push_back(&members);
+  tbb::parallel_for(std::size_t{0}, nc, [&](std::size_t c) {
+    for (const std::vector<std::size_t>* members : by_class[c]) {
+      std::vector<analysis::GeoPoint> p;
+      std::vector<double> w;
+      for (std::size_t i : *members) {
+        p.push_back(a.impacts[i].point);
+        w.push_back(a.impacts[i].weight);
+      }
+      const analysis::ProbabilityGrid g = analysis::smoothed_probability_grid(a.grid, p, w, s.kde);
+      for (std::size_t k = 0; k < a.smoothed[c].size(); ++k) a.smoothed[c][k] += g.probability[k];
+    }
+  });
+}
+
+}  // namespace fp::assessment::detail

@@ -1,0 +1,106 @@
+#pragma once
+/// \file
+/// What a range-safety assessment of a campaign computes: the validated settings of an analysis
+/// config (tools/config/analysis_config.hpp fills them; README.md, "Analysis and exports", lists
+/// the YAML keys). SI and radians throughout; degrees only in the config and the output files.
+#include <cstddef>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/casualty.hpp"
+#include "analysis/geo.hpp"
+#include "analysis/kernel_density.hpp"
+
+namespace fp::assessment {
+
+/// Which keys a grouping of impacts splits on; none of them is the group of all impacts.
+struct Grouping {
+  bool by_class = false;
+  bool by_mode = false;
+  bool by_window = false;
+  /// "class", "class+mode", "class+mode+window", ..., "all".
+  std::string name() const;
+  bool operator==(const Grouping&) const = default;
+};
+
+/// A polyline on the ground that the IIP must not cross (destruct or impact limit line).
+struct DestructLine {
+  std::string name;
+  std::string label;                      ///< e.g. "illustrative": carried into the outputs
+  std::vector<analysis::GeoPoint> points;  ///< at least two vertices, joined by geodesics
+};
+
+/// A place where the individual probability of casualty is computed.
+struct RiskPoint {
+  std::string name;
+  analysis::GeoPoint point;
+};
+
+/// Bounds of the probability grid (rad); east < west crosses the antimeridian.
+struct GridBounds {
+  double south = 0, west = 0, north = 0, east = 0;
+};
+
+/// The population density grid and how it is labelled.
+struct PopulationSource {
+  std::string file;        ///< resolved path (relative paths resolve against the config)
+  std::string format;      ///< "esri_ascii" or "csv"
+  bool synthetic = false;  ///< a made-up grid: every output that uses it says "synthetic"
+  double csv_cell_size = 0;  ///< rad; 0 infers the CSV's spacing
+};
+
+struct Settings {
+  /// Per-flight probability scale: each run weighs probability_scale / N (N the runs in the
+  /// results file), so the weights sum to it. 1 treats the campaign's failure-mode mix (its
+  /// relative weights, including the `none` mode) as the per-flight probabilities.
+  double probability_scale = 1.0;
+
+  /// Failure-time window edges (s), strictly increasing; a failure at t belongs to window k when
+  /// edge[k] <= t < edge[k + 1] (the last window includes its upper edge). Empty: one window
+  /// [0, inf). Runs without a failure time (mode kinds none, no_separation) form the extra
+  /// "untimed" window.
+  std::vector<double> window_edges;
+
+  /// Groupings of impacts into footprints, in output order.
+  std::vector<Grouping> groupings{{true, false, false}, {true, true, false}, {true, false, true}};
+  /// Element copies named BASE_1, BASE_2, ... (a ring of strap-ons) form the one class BASE.
+  bool merge_numbered_copies = true;
+
+  std::vector<double> sigma_levels{1, 2, 3};          ///< k of the k-sigma ellipses
+  std::vector<double> fractions{0.5, 0.9, 0.99};      ///< p of the empirical containment contours
+  std::size_t min_impacts_ellipse = 3;   ///< fewer impacts: no covariance, no ellipse
+  std::size_t min_impacts_contour = 20;  ///< fewer impacts: no contour
+  int ellipse_vertices = 72;
+  analysis::KdeOptions kde;              ///< footprint contours, smoothed grids, risk
+  /// Sample adequacy: runs needed to show each containment at this confidence.
+  double adequacy_confidence = 0.9;
+
+  double grid_cell_size = 0.1 * std::numbers::pi / 180;  ///< rad
+  std::optional<GridBounds> grid_bounds;  ///< none: the impacts' extent plus grid_margin
+  double grid_margin = 0.5 * std::numbers::pi / 180;     ///< rad
+  std::size_t max_grid_cells = 4'000'000;  ///< per class; a larger grid is an error
+
+  std::optional<PopulationSource> population;
+  double person_area = analysis::default_person_area;                ///< m^2
+  double min_kinetic_energy = analysis::default_min_kinetic_energy;  ///< J
+  /// Casualty area A_c (m^2) per class name, overriding (sqrt(A) + sqrt(person_area))^2 of the
+  /// impact's area A.
+  std::map<std::string, double> casualty_areas;
+  double collective_limit = 1e-4;   ///< Ec per flight, 14 CFR 450.101(a)(1)(i)
+  double individual_limit = 1e-6;   ///< individual probability of casualty, 450.101(a)(1)(ii)
+  std::size_t top_cells = 20;       ///< contributing population cells listed
+
+  bool ship_hazard = true;
+  double ship_hazard_fraction = 0.97;  ///< 14 CFR 450.133: normal-flight debris containment
+
+  std::vector<DestructLine> destruct_lines;
+  std::vector<RiskPoint> risk_points;
+
+  std::string config_file;  ///< "" when the defaults are used
+  std::string config_text;  ///< the analysis config as read
+};
+
+}  // namespace fp::assessment

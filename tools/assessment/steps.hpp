@@ -1,0 +1,44 @@
+#pragma once
+/// \file
+/// The steps of assess(), one concept per source file; internal to fp_assessment.
+#include <map>
+#include <tuple>
+#include <vector>
+
+#include "assessment/assessment.hpp"
+
+namespace fp::assessment::detail {
+
+/// classes, modes, windows and the weighted impacts (classify.cpp).
+void classify(const CampaignResults& results, Assessment& a);
+/// Downrange and crossrange of every impact vs the nominal ground track (classify.cpp).
+void locate_on_track(Assessment& a);
+
+/// Label of a window: "[t0, t1) s", the last bin closed, or "untimed" (classify.cpp).
+std::string window_label(double start, double end, bool last);
+
+/// The footprint of the impacts `members` of a (filled-in) group (footprints.cpp).
+void analyse_group(const Assessment& a, GroupResult& g, const std::vector<double>& fractions);
+/// The groups of every grouping of the settings (footprints.cpp).
+void build_groups(Assessment& a);
+/// The ship hazard groups: one per class of normal-flight impacts (footprints.cpp).
+void build_ship_hazard(Assessment& a);
+
+/// (class, mode, window) -> impact indices: the partition the smoothed grids, the smoothed Ec
+/// and the individual risk are summed over, so that each kernel density sees one class in one
+/// failure mode and window (grids.cpp).
+using PartitionKey = std::tuple<int, int, int>;
+std::map<PartitionKey, std::vector<std::size_t>> partitions(const Assessment& a);
+/// The impacts' bounding box plus the margin, or the configured bounds (grids.cpp).
+GridBounds grid_bounds(const Assessment& a);
+/// Raw and smoothed probability grids per class (grids.cpp).
+void build_grids(Assessment& a);
+
+/// Ec raw and smoothed, per mode, window and class, top cells (risk.cpp).
+void build_casualty(Assessment& a, const analysis::PopulationGrid& population);
+/// Individual risk at the settings' points (risk.cpp).
+void build_individual_risk(Assessment& a);
+/// First crossing of the IIP trace with each destruct line (risk.cpp).
+void build_crossings(Assessment& a);
+
+}  // namespace fp::assessment::detail

@@ -1,0 +1,58 @@
+// footprint export: KML, GeoJSON and CSV from an ANALYSIS.h5 (exports.hpp).
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "export/exports.hpp"
+#include "output/analysis_file.hpp"
+
+namespace po = boost::program_options;
+
+namespace fp::cli {
+
+int export_files(const std::vector<std::string>& args) {
+  std::string analysis, kml, geojson, csv;
+  po::options_description opts(
+      "usage: footprint export ANALYSIS.h5 [--kml OUT.kml] [--geojson OUT.geojson] [--csv OUT.csv]\n"
+      "Map layers of an analysis (footprint analyze): impact points (KML: shape by class, colour by\n"
+      "failure time), ellipses and containment contours as polygons, ship hazard contours, the IIP\n"
+      "trace, the nominal ground track, destruct lines and crossings, the launch site, risk points;\n"
+      "the CSV has one row per impact.\n\noptions");
+  opts.add_options()("help,h", "show this help")("kml", po::value<std::string>(&kml), "KML 2.2 file (Google Earth)")(
+      "geojson", po::value<std::string>(&geojson), "GeoJSON file (RFC 7946)")("csv", po::value<std::string>(&csv),
+                                                                              "CSV of the impacts");
+  po::options_description hidden;
+  hidden.add_options()("analysis", po::value<std::string>(&analysis));
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::positional_options_description pos;
+  pos.add("analysis", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << opts << "\n";
+    return 0;
+  }
+  if (analysis.empty()) throw std::runtime_error("expected ANALYSIS.h5 (see footprint export --help)");
+  if (kml.empty() && geojson.empty() && csv.empty()) throw std::runtime_error("nothing to do: give --kml, --geojson or --csv");
+  const assessment::Assessment a = output::read_analysis(analysis);
+  const auto write = [&](const std::string& path, const std::function<void(std::ostream&)>& writer) {
+    if (path.empty()) return;
+    std::ofstream f(path, std::ios::binary);
+    if (!f) throw std::runtime_error(path + ": cannot open for writing");
+    writer(f);
+    f.close();
+    if (!f) throw std::runtime_error(path + ": write failed");
+    std::printf("%s\n", path.c_str());
+  };
+  write(kml, [&](std::ostream& o) { exports::write_kml(o, a); });
+  write(geojson, [&](std::ostream& o) { exports::write_geojson(o, a); });
+  write(csv, [&](std::ostream& o) { exports::write_csv(o, a); });
+  return 0;
+}
+
+}  // namespace fp::cli

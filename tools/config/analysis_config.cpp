@@ -1,0 +1,195 @@
+#include "config/analysis_config.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <set>
+
+#include "config/sections.hpp"
+#include "config/yaml_reader.hpp"
+
+namespace fp::config {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+/// Marks an absent list-valued key as known, so that an unknown key's message lists it.
+void known(MapReader& m, const std::string& key) {
+  if (!m.has(key)) m.string_or(key, "");
+}
+
+analysis::GeoPoint read_point(const MapReader& m, const YAML::Node& n, const std::string& path) {
+  if (!n.IsSequence() || n.size() != 2) throw ConfigError(m.where(n, path), path, "expected [latitude_deg, longitude_deg]");
+  return {m.number_at(n[0], path + "[0]", Range::closed(-90, 90)) * kDeg,
+          m.number_at(n[1], path + "[1]", Range::closed(-180, 180)) * kDeg};
+}
+
+assessment::Grouping read_grouping(const MapReader& m, const YAML::Node& n, const std::string& path) {
+  assessment::Grouping g;
+  const auto set = [&](const YAML::Node& word, const std::string& p, bool alone) {
+    const std::string w = word.IsScalar() ? word.Scalar() : "";
+    bool* flag = w == "class" ? &g.by_class : w == "mode" ? &g.by_mode : w == "window" ? &g.by_window : nullptr;
+    if (w == "all" && alone) return;
+    if (!flag)
+      throw ConfigError(m.where(word, p), p,
+                        std::string("expected class, mode, window") + (alone ? ", all" : "") + " or a list of them, got '" +
+                            (word.IsScalar() ? w : std::string("a ") + (word.IsMap() ? "map" : "list")) + "'");
+    if (*flag) throw ConfigError(m.where(word, p), p, "'" + w + "' is listed twice");
+    *flag = true;
+  };
+  if (n.IsSequence()) {
+    if (n.size() == 0) throw ConfigError(m.where(n, path), path, "expected a non-empty list of class, mode, window");
+    for (std::size_t k = 0; k < n.size(); ++k) set(n[k], path + "[" + std::to_string(k) + "]", false);
+  } else {
+    set(n, path, true);
+  }
+  return g;
+}
+
+void read_footprint(MapReader m, assessment::Settings& s) {
+  known(m, "sigma_levels");
+  known(m, "fractions");
+  if (m.has("sigma_levels")) s.sigma_levels = m.numbers("sigma_levels", -1, Range{0.0, 10.0, true, false});
+  if (m.has("fractions")) s.fractions = m.numbers("fractions", -1, Range{0.0, 1.0, true, true});
+  s.min_impacts_ellipse = static_cast<std::size_t>(m.integer_or("min_impacts_ellipse", 3, 2, 1'000'000));
+  s.min_impacts_contour = static_cast<std::size_t>(m.integer_or("min_impacts_contour", 20, 3, 1'000'000));
+  s.ellipse_vertices = static_cast<int>(m.integer_or("ellipse_vertices", 72, 8, 3600));
+  s.kde.bandwidth_scale = m.number_or("bandwidth_scale", 1.0, Range{0.05, 20.0});
+  s.kde.max_nodes = static_cast<int>(m.integer_or("kde_max_nodes", 400, 20, 4000));
+  s.adequacy_confidence = m.number_or("adequacy_confidence", 0.9, Range{0.0, 1.0, true, true});
+  m.finish();
+}
+
+void read_grid(MapReader m, assessment::Settings& s) {
+  s.grid_cell_size = m.number_or("cell_size_deg", 0.1, Range{1e-4, 10.0}) * kDeg;
+  s.grid_margin = m.number_or("margin_deg", 0.5, Range::closed(0, 30)) * kDeg;
+  s.max_grid_cells = static_cast<std::size_t>(m.integer_or("max_cells", 4'000'000, 1, 100'000'000));
+  if (auto b = m.optional_map("bounds_deg")) {
+    assessment::GridBounds g;
+    g.south = b->number("south", Range::closed(-90, 90)) * kDeg;
+    g.north = b->number("north", Range::closed(-90, 90)) * kDeg;
+    g.west = b->number("west", Range::closed(-180, 180)) * kDeg;
+    g.east = b->number("east", Range::closed(-180, 180)) * kDeg;
+    if (!(g.north > g.south)) b->fail("north", "must be north of south");
+    if (g.east == g.west) b->fail("east", "must differ from west (east < west crosses the antimeridian)");
+    b->finish();
+    s.grid_bounds = g;
+  }
+  m.finish();
+}
+
+void read_population(MapReader m, const std::string& dir, assessment::Settings& s) {
+  assessment::PopulationSource p;
+  std::filesystem::path file(m.string("file"));
+  if (file.is_relative()) file = std::filesystem::path(dir) / file;
+  p.file = file.lexically_normal().string();
+  if (!std::ifstream(p.file)) m.fail("file", "cannot open the population grid " + p.file);
+  if (!m.has("synthetic"))
+    m.fail_here("required key 'synthetic' is missing: say whether the population grid is synthetic (true) or real (false)");
+  p.synthetic = m.boolean_or("synthetic", false);
+  const std::string ext = file.extension().string();
+  const std::string guess = ext == ".asc" ? "esri_ascii" : ext == ".csv" ? "csv" : "";
+  if (guess.empty() && !m.has("format")) m.fail("format", "required for a file not named .asc or .csv");
+  p.format = m.choice("format", {"esri_ascii", "csv"}, guess.empty() ? "esri_ascii" : guess);
+  p.csv_cell_size = m.number_or("csv_cell_size_deg", 0.0, Range::closed(0, 10)) * kDeg;
+  m.finish();
+  s.population = p;
+}
+
+void read_casualty(MapReader m, const YAML::Node& raw, assessment::Settings& s) {
+  s.person_area = m.number_or("person_area", analysis::default_person_area, Range::positive());
+  s.min_kinetic_energy = m.number_or("min_kinetic_energy", analysis::default_min_kinetic_energy, Range::non_negative());
+  s.collective_limit = m.number_or("collective_limit", 1e-4, Range::positive());
+  s.top_cells = static_cast<std::size_t>(m.integer_or("top_cells", 20, 0, 100000));
+  if (auto areas = m.optional_map("areas")) {
+    for (const auto& kv : raw["areas"]) {
+      const std::string name = kv.first.Scalar();
+      s.casualty_areas[name] = areas->number(name, Range::positive());
+    }
+    areas->finish();
+  }
+  m.finish();
+}
+
+void read_risk(MapReader m, assessment::Settings& s) {
+  s.individual_limit = m.number_or("limit", 1e-6, Range::positive());
+  known(m, "points");
+  if (m.has("points"))
+    m.sequence("points", [&](YAML::Node n, const std::string& path) {
+      MapReader p = m.reader(n, path);
+      assessment::RiskPoint r;
+      r.name = p.string("name");
+      r.point = {p.number("latitude_deg", Range::closed(-90, 90)) * kDeg,
+                 p.number("longitude_deg", Range::closed(-180, 180)) * kDeg};
+      p.finish();
+      s.risk_points.push_back(r);
+    });
+  m.finish();
+}
+
+}  // namespace
+
+assessment::Settings parse_analysis_config(const std::string& text, const std::string& file, const std::string& dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError({file, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw ConfigError({file, 1, 1}, "", "the file is empty; expected an analysis section");
+  MapReader top(root, "", file);
+  MapReader m = top.map("analysis");
+  top.finish();
+  const YAML::Node raw = root["analysis"];
+
+  assessment::Settings s;
+  s.config_file = file;
+  s.config_text = text;
+  s.probability_scale = m.number_or("probability_scale", 1.0, Range{0.0, 1.0, true, false});
+  for (const char* key : {"windows", "groupings", "destruct_lines"}) known(m, key);
+  if (m.has("windows")) {
+    s.window_edges = m.numbers("windows", -1, Range::non_negative());
+    if (s.window_edges.size() < 2) m.fail("windows", "expected at least two edges [t0, t1, ...] (s)");
+    for (std::size_t k = 1; k < s.window_edges.size(); ++k)
+      if (!(s.window_edges[k] > s.window_edges[k - 1])) m.fail("windows", "edges must be strictly increasing");
+  }
+  if (m.has("groupings")) {
+    s.groupings.clear();
+    m.sequence("groupings", [&](YAML::Node n, const std::string& path) {
+      const assessment::Grouping g = read_grouping(m, n, path);
+      for (const auto& other : s.groupings)
+        if (other == g) throw ConfigError(m.where(n, path), path, "grouping '" + g.name() + "' is listed twice");
+      s.groupings.push_back(g);
+    });
+  }
+  s.merge_numbered_copies = m.boolean_or("merge_numbered_copies", true);
+  if (auto f = m.optional_map("footprint")) read_footprint(std::move(*f), s);
+  if (auto g = m.optional_map("grid")) read_grid(std::move(*g), s);
+  if (auto p = m.optional_map("population")) read_population(std::move(*p), dir, s);
+  if (auto c = m.optional_map("casualty")) read_casualty(std::move(*c), raw["casualty"], s);
+  if (auto r = m.optional_map("individual_risk")) read_risk(std::move(*r), s);
+  if (auto h = m.optional_map("ship_hazard")) {
+    s.ship_hazard = h->boolean_or("enabled", true);
+    s.ship_hazard_fraction = h->number_or("fraction", 0.97, Range{0.0, 1.0, true, true});
+    h->finish();
+  }
+  if (m.has("destruct_lines"))
+    m.sequence("destruct_lines", [&](YAML::Node n, const std::string& path) {
+      MapReader d = m.reader(n, path);
+      assessment::DestructLine line;
+      line.name = d.string("name");
+      line.label = d.string_or("label", "");
+      d.sequence("points_deg", [&](YAML::Node p, const std::string& pp) { line.points.push_back(read_point(d, p, pp)); });
+      if (line.points.size() < 2) d.fail("points_deg", "expected at least two [latitude_deg, longitude_deg] vertices");
+      d.finish();
+      s.destruct_lines.push_back(line);
+    });
+  m.finish();
+  return s;
+}
+
+assessment::Settings load_analysis_config(const std::string& path) {
+  return parse_analysis_config(read_text(path), path, directory_of(path));
+}
+
+}  // namespace fp::config

@@ -1,0 +1,240 @@
+#include "output/analysis_tables.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "output/h5_arrays.hpp"
+#include "output/h5_helpers.hpp"
+
+namespace fp::output {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+using assessment::Assessment;
+
+double deg_lon(double lon) { return std::remainder(lon, 2 * std::numbers::pi) * kDeg; }
+
+template <class T, class F>
+std::vector<double> col(const std::vector<T>& rows, F f) {
+  std::vector<double> v;
+  v.reserve(rows.size());
+  for (const T& r : rows) v.push_back(f(r));
+  return v;
+}
+
+template <class T, class F>
+std::vector<std::string> scol(const std::vector<T>& rows, F f) {
+  std::vector<std::string> v;
+  v.reserve(rows.size());
+  for (const T& r : rows) v.push_back(f(r));
+  return v;
+}
+
+void vec(H5::Group& g, const std::string& name, const std::vector<double>& v, const std::string& units,
+         const std::string& description) {
+  write_array(g, name, v, {v.size()}, units, description);
+}
+
+H5::Group group(H5::H5File& f, const std::string& name, const Assessment& a) {
+  H5::Group g = f.createGroup(name);
+  write_attribute(g, "campaign_name", a.campaign_name);
+  return g;
+}
+
+void write_impacts(H5::H5File& f, const Assessment& a) {
+  using R = assessment::ImpactRecord;
+  const auto& im = a.impacts;
+  H5::Group g = group(f, "/impacts", a);
+  vec(g, "run", col(im, [](const R& r) { return double(r.run); }), "1", "run id");
+  vec(g, "class", col(im, [](const R& r) { return double(r.cls); }), "1", "index into /classes");
+  write_strings(g, "class_name", scol(im, [&](const R& r) { return a.classes[r.cls].name; }), "body class");
+  vec(g, "mode", col(im, [](const R& r) { return double(r.mode); }), "1", "index into /modes");
+  write_strings(g, "mode_name", scol(im, [&](const R& r) { return a.modes[r.mode].name; }), "failure mode of the run");
+  vec(g, "window", col(im, [](const R& r) { return double(r.window); }), "1",
+      "index into /windows; -1: a failure time outside the bins");
+  vec(g, "failure_time", col(im, [](const R& r) { return r.failure_time; }), "s", "failure onset of the run (inf: none)");
+  vec(g, "time", col(im, [](const R& r) { return r.time; }), "s", "impact time after liftoff");
+  vec(g, "latitude", col(im, [](const R& r) { return r.point.latitude * kDeg; }), "deg", "geodetic latitude");
+  vec(g, "longitude", col(im, [](const R& r) { return deg_lon(r.point.longitude); }), "deg", "longitude");
+  vec(g, "weight", col(im, [](const R& r) { return r.weight; }), "1", "per-flight weight: probability_scale / N");
+  vec(g, "kinetic_energy", col(im, [](const R& r) { return r.kinetic_energy; }), "J", "at impact, Earth-relative");
+  vec(g, "mass", col(im, [](const R& r) { return r.mass; }), "kg", "mass of the body");
+  vec(g, "casualty_area", col(im, [](const R& r) { return r.casualty_area; }), "m^2", "A_c");
+  vec(g, "counted", col(im, [](const R& r) { return r.counted ? 1.0 : 0.0; }), "1",
+      "1 if kinetic_energy >= the energy cut (casualty-capable)");
+  vec(g, "downrange", col(im, [](const R& r) { return r.downrange; }), "m", "along the nominal ground track");
+  vec(g, "crossrange", col(im, [](const R& r) { return r.crossrange; }), "m", "from the track, positive to the right");
+}
+
+void write_grids(H5::H5File& f, const Assessment& a) {
+  H5::Group g = group(f, "/grids", a);
+  const auto& grid = a.grid;
+  write_attribute(g, "south", grid.south * kDeg);
+  write_attribute(g, "west", deg_lon(grid.west));
+  write_attribute(g, "north", grid.north() * kDeg);
+  write_attribute(g, "east", deg_lon(grid.west + grid.cols * grid.cell_size));
+  write_attribute(g, "cell_size", grid.cell_size * kDeg);
+  write_attribute(g, "rows", static_cast<double>(grid.rows));
+  write_attribute(g, "cols", static_cast<double>(grid.cols));
+  std::vector<double> lat, lon;
+  for (int r = 0; r <= grid.rows; ++r) lat.push_back((grid.south + r * grid.cell_size) * kDeg);
+  for (int c = 0; c <= grid.cols; ++c) lon.push_back((grid.west + c * grid.cell_size) * kDeg);
+  vec(g, "latitude_edges", lat, "deg", "cell row r spans [edges[r], edges[r + 1])");
+  vec(g, "longitude_edges", lon, "deg", "cell column c spans [edges[c], edges[c + 1]) (may run past 180)");
+  write_strings(g, "class", scol(a.classes, [](const auto& c) { return c.name; }), "class of each layer");
+  std::vector<double> p, n, se, sm, outside;
+  for (std::size_t c = 0; c < a.classes.size(); ++c) {
+    p.insert(p.end(), a.raw[c].probability.begin(), a.raw[c].probability.end());
+    n.insert(n.end(), a.raw[c].count.begin(), a.raw[c].count.end());
+    se.insert(se.end(), a.raw[c].standard_error.begin(), a.raw[c].standard_error.end());
+    sm.insert(sm.end(), a.smoothed[c].begin(), a.smoothed[c].end());
+    const double out = a.raw[c].total_weight - a.raw[c].sum();  // rounding below 1e-12 of the total is none
+    outside.push_back(out > 1e-12 * a.raw[c].total_weight ? out : 0.0);
+  }
+  const std::vector<hsize_t> dims{a.classes.size(), static_cast<hsize_t>(grid.rows), static_cast<hsize_t>(grid.cols)};
+  write_array(g, "probability", p, dims, "1", "sum of the weights of the class's impacts in the cell (expected impacts per flight)");
+  write_array(g, "count", n, dims, "1", "raw impacts in the cell");
+  write_array(g, "standard_error", se, dims, "1", "standard error of the raw per-cell estimate");
+  write_array(g, "smoothed", sm, dims, "1",
+              "kernel density integrated per cell, summed over the class's (mode, window) partitions");
+  vec(g, "outside_weight", outside, "1", "weight of the class's impacts outside the grid");
+}
+
+void write_cells(H5::Group& g, const std::string& prefix, const std::vector<assessment::CellShare>& cells, double total,
+                 const std::string& probability_units) {
+  using C = assessment::CellShare;
+  vec(g, prefix + "latitude", col(cells, [](const C& c) { return c.centre.latitude * kDeg; }), "deg", "cell centre");
+  vec(g, prefix + "longitude", col(cells, [](const C& c) { return deg_lon(c.centre.longitude); }), "deg", "cell centre");
+  vec(g, prefix + "probability", col(cells, [](const C& c) { return c.probability; }), probability_units,
+      probability_units == "1" ? "counted impact weight in the cell" : "sum of w A_c of the counted impacts in the cell");
+  vec(g, prefix + "density", col(cells, [](const C& c) { return c.density * 1e6; }), "people/km^2", "population density");
+  vec(g, prefix + "casualties", col(cells, [](const C& c) { return c.casualties; }), "1", "expected casualties per flight");
+  vec(g, prefix + "share", col(cells, [&](const C& c) { return total > 0 ? c.casualties / total : 0.0; }), "1", "of the total");
+}
+
+void write_casualty(H5::H5File& f, const Assessment& a) {
+  const auto& c = *a.casualty;
+  const auto& s = a.settings;
+  H5::Group g = group(f, "/casualty", a);
+  const std::string label = c.synthetic ? "synthetic" : "real";
+  write_attribute(g, "population_file", c.population_file);
+  write_attribute(g, "population", label);
+  write_attribute(g, "synthetic", c.synthetic ? 1.0 : 0.0);
+  write_attribute(g, "person_area", s.person_area);
+  write_attribute(g, "min_kinetic_energy", s.min_kinetic_energy);
+  write_attribute(g, "collective_limit", s.collective_limit);
+  write_attribute(g, "regulation", std::string("14 CFR 450.101(a)(1)(i): collective Ec <= 1e-4 per launch (public)"));
+  write_attribute(g, "method", std::string(
+      "Ec = sum_i w_i A_c,i D(x_i) over impacts with kinetic energy >= min_kinetic_energy (raw, per population cell); "
+      "smoothed: the kernel density of each (class, mode, window) partition integrated over the population cells. "
+      "A_c = (sqrt(A) + sqrt(person_area))^2 unless /classes/casualty_area_override. Population: " + label));
+  write_scalar(g, "total", c.total, "1", "Ec, expected casualties per flight (raw Monte Carlo sum)");
+  write_scalar(g, "total_smoothed", c.total_smoothed, "1", "Ec from the kernel-smoothed impact densities");
+  write_scalar(g, "within_limit", c.total <= s.collective_limit ? 1.0 : 0.0, "1", "1 if total <= collective_limit");
+  write_scalar(g, "counted_impacts", static_cast<double>(c.counted), "1", "impacts at or above the energy cut");
+  write_scalar(g, "skipped_impacts", static_cast<double>(c.skipped), "1", "impacts below the energy cut");
+  vec(g, "by_mode", c.by_mode, "1", "Ec per /modes row");
+  vec(g, "by_mode_smoothed", c.by_mode_smoothed, "1", "smoothed Ec per /modes row");
+  vec(g, "by_window", c.by_window, "1", "Ec per /windows row (impacts outside the bins in none)");
+  vec(g, "by_window_smoothed", c.by_window_smoothed, "1", "smoothed Ec per /windows row");
+  vec(g, "by_class", c.by_class, "1", "Ec per /classes row");
+  vec(g, "by_class_smoothed", c.by_class_smoothed, "1", "smoothed Ec per /classes row");
+  write_cells(g, "top_", c.top, c.total, "1");
+  write_cells(g, "top_smoothed_", c.top_smoothed, c.total_smoothed, "m^2");
+  if (a.population && a.population->grid().size() <= 4'000'000) {
+    const auto& pg = a.population->grid();
+    std::vector<double> d(pg.size());
+    for (std::size_t k = 0; k < d.size(); ++k) d[k] = a.population->cell_density(k) * 1e6;
+    write_array(g, "population_density", d, {static_cast<hsize_t>(pg.rows), static_cast<hsize_t>(pg.cols)}, "people/km^2",
+                "the population grid used (" + label + "), row 0 southernmost; no-data cells read as 0");
+    H5::DataSet pd = g.openDataSet("population_density");
+    write_attribute(pd, "south", pg.south * kDeg);
+    write_attribute(pd, "west", deg_lon(pg.west));
+    write_attribute(pd, "cell_size", pg.cell_size * kDeg);
+  }
+}
+
+void write_risk(H5::H5File& f, const Assessment& a) {
+  using R = assessment::RiskResult;
+  H5::Group g = group(f, "/individual_risk", a);
+  write_attribute(g, "limit", a.settings.individual_limit);
+  write_attribute(g, "regulation", std::string("14 CFR 450.101(a)(1)(ii): individual probability of casualty <= 1e-6 per launch"));
+  write_attribute(g, "method", std::string("sum over (class, mode, window) partitions of sum_i w_i A_c,i K_H(x - x_i), "
+                                           "counted impacts only; independent of the population grid"));
+  write_strings(g, "name", scol(a.risk, [](const R& r) { return r.name; }), "risk point");
+  vec(g, "latitude", col(a.risk, [](const R& r) { return r.point.latitude * kDeg; }), "deg", "geodetic latitude");
+  vec(g, "longitude", col(a.risk, [](const R& r) { return deg_lon(r.point.longitude); }), "deg", "longitude");
+  vec(g, "risk", col(a.risk, [](const R& r) { return r.risk; }), "1", "probability of casualty per flight of a person there");
+  vec(g, "within_limit", col(a.risk, [&](const R& r) { return r.risk <= a.settings.individual_limit ? 1.0 : 0.0; }), "1",
+      "1 if risk <= limit");
+}
+
+void write_lines(H5::H5File& f, const Assessment& a) {
+  const auto& lines = a.settings.destruct_lines;
+  H5::Group g = group(f, "/destruct_lines", a);
+  write_strings(g, "name", scol(lines, [](const auto& l) { return l.name; }), "destruct or impact limit line");
+  write_strings(g, "label", scol(lines, [](const auto& l) { return l.label; }), "e.g. illustrative");
+  std::vector<double> offset{0}, v;
+  for (const auto& l : lines) {
+    for (const auto& p : l.points) v.insert(v.end(), {p.latitude * kDeg, deg_lon(p.longitude)});
+    offset.push_back(static_cast<double>(v.size() / 2));
+  }
+  vec(g, "vertex_offset", offset, "1", "line l is rows [offset[l], offset[l + 1]) of vertices");
+  write_array(g, "vertices", v, {v.size() / 2, 2}, "deg", "[latitude, longitude], joined by geodesics");
+  using C = assessment::CrossingResult;
+  const auto& x = a.crossings;
+  vec(g, "crossed", col(x, [](const C& c) { return c.crossed ? 1.0 : 0.0; }), "1", "1 if the nominal IIP crosses the line");
+  vec(g, "crossing_time", col(x, [](const C& c) { return c.crossed ? c.time : nan; }), "s", "first crossing of the IIP trace");
+  vec(g, "crossing_latitude", col(x, [](const C& c) { return c.crossed ? c.point.latitude * kDeg : nan; }), "deg", "where");
+  vec(g, "crossing_longitude", col(x, [](const C& c) { return c.crossed ? deg_lon(c.point.longitude) : nan; }), "deg", "where");
+}
+
+void write_tracks(H5::H5File& f, const Assessment& a) {
+  using T = assessment::TrackSample;
+  H5::Group i = group(f, "/iip", a);
+  vec(i, "time", col(a.iip, [](const T& t) { return t.time; }), "s", "time of the nominal state");
+  vec(i, "latitude", col(a.iip, [](const T& t) { return t.latitude * kDeg; }), "deg", "IIP latitude (NaN: in orbit)");
+  vec(i, "longitude", col(a.iip, [](const T& t) { return deg_lon(t.longitude); }), "deg", "IIP longitude (NaN: in orbit)");
+  vec(i, "impact_time", col(a.iip, [](const T& t) { return t.impact_time; }), "s", "when a vacuum fall from that state lands");
+  H5::Group n = group(f, "/nominal", a);
+  vec(n, "time", col(a.nominal, [](const T& t) { return t.time; }), "s", "after liftoff");
+  vec(n, "latitude", col(a.nominal, [](const T& t) { return t.latitude * kDeg; }), "deg", "nominal vehicle ground track");
+  vec(n, "longitude", col(a.nominal, [](const T& t) { return deg_lon(t.longitude); }), "deg", "nominal vehicle ground track");
+  vec(n, "altitude", col(a.nominal, [](const T& t) { return t.altitude; }), "m", "above the ellipsoid");
+  const T site = a.nominal.empty() ? T{0, nan, nan, nan, 0} : a.nominal.front();
+  write_attribute(n, "site_latitude", site.latitude * kDeg);
+  write_attribute(n, "site_longitude", deg_lon(site.longitude));
+  write_attribute(n, "site_altitude", site.altitude);
+}
+
+}  // namespace
+
+void write_analysis_tables(H5::H5File& f, const Assessment& a) {
+  H5::Group c = group(f, "/classes", a);
+  write_strings(c, "name", scol(a.classes, [](const auto& x) { return x.name; }), "body class");
+  write_strings(c, "body", scol(a.classes, [](const auto& x) { return x.body; }), "vehicle, element or fragment");
+  vec(c, "impacts", col(a.classes, [](const auto& x) { return double(x.impacts); }), "1", "impacts of the class");
+  vec(c, "runs", col(a.classes, [](const auto& x) { return double(x.runs); }), "1", "runs with an impact of the class");
+  vec(c, "casualty_area_override", col(a.classes, [](const auto& x) { return x.casualty_area_override; }), "m^2",
+      "configured A_c; NaN: (sqrt(A) + sqrt(person_area))^2 of each impact's area A");
+  H5::Group m = group(f, "/modes", a);
+  vec(m, "index", col(a.modes, [](const auto& x) { return double(x.index); }), "1", "index in the campaign spec");
+  write_strings(m, "name", scol(a.modes, [](const auto& x) { return x.name; }), "failure mode name");
+  write_strings(m, "kind", scol(a.modes, [](const auto& x) { return x.kind; }), "failure kind");
+  vec(m, "runs", col(a.modes, [](const auto& x) { return double(x.runs); }), "1", "runs of the mode");
+  vec(m, "impacts", col(a.modes, [](const auto& x) { return double(x.impacts); }), "1", "impacts of its runs");
+  H5::Group w = group(f, "/windows", a);
+  vec(w, "start", col(a.windows, [](const auto& x) { return x.start; }), "s", "failure-time window start (inf: untimed)");
+  vec(w, "end", col(a.windows, [](const auto& x) { return x.end; }), "s", "window end (inf: untimed)");
+  write_strings(w, "label", scol(a.windows, [](const auto& x) { return x.label; }), "window label");
+  write_impacts(f, a);
+  write_grids(f, a);
+  if (a.casualty) write_casualty(f, a);
+  if (!a.settings.risk_points.empty()) write_risk(f, a);
+  if (!a.settings.destruct_lines.empty()) write_lines(f, a);
+  write_tracks(f, a);
+}
+
+}  // namespace fp::output

@@ -1,0 +1,91 @@
+#include "output/campaign_results_reader.hpp"
+
+#include <numbers>
+#include <stdexcept>
+
+#include "output/h5_helpers.hpp"
+
+namespace fp::output {
+namespace {
+
+constexpr double kRad = std::numbers::pi / 180.0;
+
+std::vector<double> column(const H5::Group& g, const std::string& name, std::size_t rows) {
+  std::size_t n = 0, c = 0;
+  std::vector<double> v = read_matrix(g, name, n, c);
+  if (n != rows || c != 1)
+    throw std::runtime_error(name + " has " + std::to_string(n) + " x " + std::to_string(c) + " values, expected " +
+                             std::to_string(rows));
+  return v;
+}
+
+std::vector<std::string> strings(const H5::Group& g, const std::string& name, std::size_t rows) {
+  std::vector<std::string> v = read_strings(g, name);
+  if (v.size() != rows) throw std::runtime_error(name + " has " + std::to_string(v.size()) + " rows, expected " + std::to_string(rows));
+  return v;
+}
+
+}  // namespace
+
+assessment::CampaignResults read_campaign_results(const std::string& path) {
+  H5::Exception::dontPrint();
+  assessment::CampaignResults r;
+  r.source_file = path;
+  try {
+    const H5::H5File f(path, H5F_ACC_RDONLY);
+    const H5::Group root = f.openGroup("/");
+    r.campaign_name = read_string_attribute(root, "campaign_name");
+    r.software_version = root.attrExists("software_version") ? read_string_attribute(root, "software_version") : "";
+    r.seed = static_cast<std::uint64_t>(read_number_attribute(root, "seed"));
+    r.runs_planned = static_cast<std::uint64_t>(read_number_attribute(root, "runs"));
+    const H5::Group spec = f.openGroup("/spec");
+    r.campaign_yaml = read_string_attribute(spec, "campaign_yaml");
+    r.mission_yaml = read_string_attribute(spec, "mission_yaml");
+
+    const H5::Group runs = f.openGroup("/runs");
+    std::size_t n = 0, c = 0;
+    const std::vector<double> id = read_matrix(runs, "run", n, c);
+    const auto mode = column(runs, "mode", n);
+    const auto ftime = column(runs, "failure_time", n);
+    const auto mode_name = strings(runs, "mode_name", n);
+    const auto kind = strings(runs, "failure_kind", n);
+    const auto end = strings(runs, "end", n);
+    for (std::size_t i = 0; i < n; ++i)
+      r.runs.push_back({static_cast<std::uint64_t>(id[i]), static_cast<int>(mode[i]), mode_name[i], kind[i], ftime[i], end[i]});
+
+    const H5::Group im = f.openGroup("/impacts");
+    const std::vector<double> irun = read_matrix(im, "run", n, c);
+    const auto body = strings(im, "body", n);
+    const auto body_id = column(im, "body_id", n);
+    const auto name = strings(im, "body_name", n);
+    const auto t = column(im, "time", n);
+    const auto lat = column(im, "latitude", n);
+    const auto lon = column(im, "longitude", n);
+    const auto mass = column(im, "mass", n);
+    const auto ke = column(im, "kinetic_energy", n);
+    const auto area = column(im, "area", n);
+    for (std::size_t i = 0; i < n; ++i)
+      r.impacts.push_back({static_cast<std::uint64_t>(irun[i]), body[i], static_cast<int>(body_id[i]), name[i], t[i],
+                           lat[i] * kRad, lon[i] * kRad, mass[i], ke[i], area[i]});
+
+    if (f.nameExists("/nominal") && f.nameExists("/nominal/vehicle")) {
+      const H5::Group v = f.openGroup("/nominal/vehicle");
+      const std::vector<double> vt = read_matrix(v, "time", n, c);
+      const auto vlat = column(v, "latitude", n), vlon = column(v, "longitude", n), valt = column(v, "altitude", n);
+      for (std::size_t i = 0; i < n; ++i) r.nominal.push_back({vt[i], vlat[i] * kRad, vlon[i] * kRad, valt[i], 0.0});
+    }
+    if (f.nameExists("/nominal") && f.nameExists("/nominal/iip")) {
+      const H5::Group g = f.openGroup("/nominal/iip");
+      const std::vector<double> it = read_matrix(g, "time", n, c);
+      const auto ilat = column(g, "latitude", n), ilon = column(g, "longitude", n), iti = column(g, "impact_time", n);
+      for (std::size_t i = 0; i < n; ++i) r.iip.push_back({it[i], ilat[i] * kRad, ilon[i] * kRad, 0.0, iti[i]});
+    }
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(path + " is not a campaign results file (" + e.getDetailMsg() + ")");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  return r;
+}
+
+}  // namespace fp::output

@@ -1,0 +1,1 @@
+"""Footprint plots: each module is a function writing a PNG and a script (see README, "Report and plots")."""

@@ -1,0 +1,159 @@
+"""Reading ANALYSIS.h5 (`footprint analyze`; the layout contract is the header comment of
+tools/output/analysis_file.hpp). Every part is optional here: a group that is missing reads
+as empty, so the plots and the report degrade to what the file holds.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from plots.common import array, attr, strings
+
+
+def _table(g, numeric=(), text=()):
+    out = {}
+    if g is None:
+        return out
+    for k in numeric:
+        if k in g:
+            out[k] = np.asarray(g[k][()], dtype=float)
+    for k in text:
+        if k in g:
+            out[k] = strings(g[k])
+    return out
+
+
+@dataclass
+class Analysis:
+    path: str
+    header: dict = field(default_factory=dict)
+    analysis_yaml: str = ""
+    classes: dict = field(default_factory=dict)
+    modes: dict = field(default_factory=dict)
+    windows: dict = field(default_factory=dict)
+    impacts: dict = field(default_factory=dict)
+    groups: dict = field(default_factory=dict)
+    ship_hazard: dict = field(default_factory=dict)
+    casualty: dict = field(default_factory=dict)
+    individual_risk: dict = field(default_factory=dict)
+    iip: dict = field(default_factory=dict)
+    destruct_lines: dict = field(default_factory=dict)
+    nominal: dict = field(default_factory=dict)
+    grids: dict = field(default_factory=dict)
+
+    @property
+    def population(self) -> str:
+        return self.header.get("population", "none") or "none"
+
+    @property
+    def synthetic_population(self) -> bool:
+        if self.casualty:
+            if self.casualty.get("attrs", {}).get("synthetic", 0) == 1:
+                return True
+            if self.casualty.get("attrs", {}).get("population", "") == "synthetic":
+                return True
+        return self.population == "synthetic"
+
+    def group_rows(self, grouping: str):
+        """Row indices of /groups with the given grouping ("class", "class+mode", ...)."""
+        g = self.groups.get("grouping", [])
+        return [i for i, v in enumerate(g) if v == grouping]
+
+    def contour_rings(self, table: dict, row: int):
+        """[(fraction, parent, lat array, lon array)] of a group's contour rings."""
+        out = []
+        if "contour_ring_group" not in table:
+            return out
+        offs = table.get("contour_ring_offset", np.zeros(1)).astype(int)
+        verts = table.get("contour_vertices", np.zeros((0, 2)))
+        fr = table.get("fractions", np.zeros(0))
+        for r, grp in enumerate(table["contour_ring_group"]):
+            if int(grp) != row:
+                continue
+            k = int(table["contour_ring_fraction"][r])
+            v = verts[offs[r]:offs[r + 1]]
+            if len(v) < 3:
+                continue
+            out.append((float(fr[k]) if k < len(fr) else float("nan"), int(table["contour_ring_parent"][r]),
+                        np.append(v[:, 0], v[0, 0]), np.append(v[:, 1], v[0, 1])))
+        return out
+
+
+GROUP_NUMERIC = (
+    "class", "mode", "window", "count", "runs", "total_weight", "effective_count", "mean_latitude",
+    "mean_longitude", "covariance", "min_downrange", "max_downrange", "min_crossrange", "max_crossrange",
+    "max_abs_crossrange", "sigma_levels", "sigma_containment", "ellipse_semi_major", "ellipse_semi_minor",
+    "ellipse_azimuth", "ellipse_observed", "ellipse_confidence", "ellipse_polygon", "fractions",
+    "runs_needed", "contour_threshold", "contour_area", "contour_confidence", "contour_adequate",
+    "contour_ring_group", "contour_ring_fraction", "contour_ring_parent", "contour_ring_offset",
+    "contour_vertices")
+
+
+def read_analysis(path: str) -> Analysis:
+    import h5py
+
+    a = Analysis(path=str(path))
+    with h5py.File(path, "r") as f:
+        a.header = {k: attr(f, k) for k in f.attrs.keys()}
+        if a.header.get("format") not in (None, "footprint-analysis"):
+            raise ValueError(f"{path}: not a footprint analysis file (format {a.header.get('format')!r})")
+        if "spec" in f:
+            a.analysis_yaml = attr(f["spec"], "analysis_yaml", "") or ""
+        a.classes = _table(f.get("classes"), ("impacts", "runs", "casualty_area_override"), ("name", "body"))
+        a.modes = _table(f.get("modes"), ("index", "runs", "impacts"), ("name", "kind"))
+        a.windows = _table(f.get("windows"), ("start", "end"), ("label",))
+        a.impacts = _table(f.get("impacts"), ("run", "class", "mode", "window", "failure_time", "time", "latitude",
+                                              "longitude", "weight", "kinetic_energy", "mass", "casualty_area",
+                                              "counted", "downrange", "crossrange"), ("class_name", "mode_name"))
+        for name in ("groups", "ship_hazard"):
+            g = f.get(name)
+            t = _table(g, GROUP_NUMERIC, ("grouping", "label"))
+            if g is not None:
+                t["attrs"] = {k: attr(g, k) for k in g.attrs.keys()}
+            setattr(a, name, t)
+        g = f.get("casualty")
+        if g is not None:
+            c = {"attrs": {k: attr(g, k) for k in g.attrs.keys()}}
+            for k, ds in g.items():
+                if hasattr(ds, "shape"):
+                    if ds.dtype.kind in "SOU":
+                        c[k] = strings(ds)
+                    else:
+                        c[k] = np.asarray(ds[()], dtype=float)
+                        if k == "population_density":
+                            c["population_density_attrs"] = {n: attr(ds, n) for n in ds.attrs.keys()}
+            a.casualty = c
+        g = f.get("individual_risk")
+        if g is not None:
+            a.individual_risk = _table(g, ("latitude", "longitude", "risk", "within_limit"), ("name",))
+            a.individual_risk["attrs"] = {k: attr(g, k) for k in g.attrs.keys()}
+        a.iip = _table(f.get("iip"), ("time", "latitude", "longitude", "impact_time"))
+        a.destruct_lines = _table(f.get("destruct_lines"), ("vertex_offset", "vertices", "crossed", "crossing_time",
+                                                             "crossing_latitude", "crossing_longitude"),
+                                  ("name", "label"))
+        g = f.get("nominal")
+        a.nominal = _table(g, ("time", "latitude", "longitude", "altitude"))
+        if g is not None:
+            a.nominal["attrs"] = {k: attr(g, k) for k in g.attrs.keys()}
+        g = f.get("grids")
+        if g is not None:
+            a.grids = _table(g, ("latitude_edges", "longitude_edges", "probability", "count"), ("class",))
+            a.grids["attrs"] = {k: attr(g, k) for k in g.attrs.keys()}
+    return a
+
+
+def destruct_polylines(a: Analysis):
+    """[(name, lat array, lon array)] of the destruct lines."""
+    d = a.destruct_lines
+    if "vertices" not in d or "vertex_offset" not in d:
+        return []
+    offs = d["vertex_offset"].astype(int)
+    names = d.get("name") or [f"line {k}" for k in range(len(offs) - 1)]
+    labels = d.get("label") or [""] * len(names)
+    names = [f"{n} ({l})" if l and l != n else n for n, l in zip(names, labels)]
+    v = d["vertices"].reshape(-1, 2)
+    return [(names[k], v[offs[k]:offs[k + 1], 0], v[offs[k]:offs[k + 1], 1]) for k in range(len(offs) - 1)]
+
+
+__all__ = ["Analysis", "read_analysis", "destruct_polylines", "array"]
