@@ -8,6 +8,7 @@
 
 #include "analysis/population.hpp"
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "config/analysis_config.hpp"
 #include "output/analysis_file.hpp"
 #include "output/campaign_results_reader.hpp"
@@ -62,19 +63,8 @@ int analyze(const std::vector<std::string>& args) {
       "the nominal IIP trace against destruct lines. Without --config every setting has its default.\n\noptions");
   opts.add_options()("help,h", "show this help")("config,c", po::value<std::string>(&config_path), "analysis config (YAML)")(
       "out,o", po::value<std::string>(&out), "HDF5 output file");
-  po::options_description hidden;
-  hidden.add_options()("results", po::value<std::string>(&results));
-  po::options_description all;
-  all.add(opts).add(hidden);
-  po::positional_options_description pos;
-  pos.add("results", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-  po::notify(vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return 0;
-  }
+  const auto vm = parse_command(args, opts, {{"results", po::value<std::string>(&results)}});
+  if (!vm) return 0;
   if (results.empty()) throw std::runtime_error("expected RESULTS.h5 (see footprint analyze --help)");
   if (out.empty()) throw std::runtime_error("--out ANALYSIS.h5 is required");
   if (out == results) throw std::runtime_error("the output " + out + " is the results file");

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "export/exports.hpp"
 #include "output/analysis_file.hpp"
 
@@ -24,19 +25,8 @@ int export_files(const std::vector<std::string>& args) {
   opts.add_options()("help,h", "show this help")("kml", po::value<std::string>(&kml), "KML 2.2 file (Google Earth)")(
       "geojson", po::value<std::string>(&geojson), "GeoJSON file (RFC 7946)")("csv", po::value<std::string>(&csv),
                                                                               "CSV of the impacts");
-  po::options_description hidden;
-  hidden.add_options()("analysis", po::value<std::string>(&analysis));
-  po::options_description all;
-  all.add(opts).add(hidden);
-  po::positional_options_description pos;
-  pos.add("analysis", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-  po::notify(vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return 0;
-  }
+  const auto vm = parse_command(args, opts, {{"analysis", po::value<std::string>(&analysis)}});
+  if (!vm) return 0;
   if (analysis.empty()) throw std::runtime_error("expected ANALYSIS.h5 (see footprint export --help)");
   if (kml.empty() && geojson.empty() && csv.empty()) throw std::runtime_error("nothing to do: give --kml, --geojson or --csv");
   const assessment::Assessment a = output::read_analysis(analysis);

@@ -8,6 +8,7 @@
 
 #include "cli/campaign_setup.hpp"
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "output/campaign_histories.hpp"
 #include "output/h5_helpers.hpp"
 #include "output/vehicle_file.hpp"
@@ -137,19 +138,8 @@ int replay(const std::vector<std::string>& args) {
       "fragment. Exits 3 if the replay does not reproduce the recorded impacts exactly.\n\noptions");
   opts.add_options()("help,h", "show this help")("out,o", po::value<std::string>(&out), "HDF5 output file")(
       "sample-interval", po::value<double>(&interval), "history sample interval, s (default 0.5)");
-  po::options_description hidden;
-  hidden.add_options()("results", po::value<std::string>(&results))("run", po::value<long>(&run));
-  po::options_description all;
-  all.add(opts).add(hidden);
-  po::positional_options_description pos;
-  pos.add("results", 1).add("run", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-  po::notify(vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return 0;
-  }
+  const auto vm = parse_command(args, opts, {{"results", po::value<std::string>(&results)}, {"run", po::value<long>(&run)}});
+  if (!vm) return 0;
   if (results.empty() || run < 0) throw std::runtime_error("expected RESULTS.h5 RUN_ID (see footprint replay --help)");
   if (out.empty()) throw std::runtime_error("--out RUN.h5 is required");
   if (!(interval > 0)) throw std::runtime_error("--sample-interval must be > 0");

@@ -26,6 +26,7 @@
 #include <stdexcept>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "config/launch_config.hpp"
 #include "mass/assembly.hpp"
 #include "output/h5_helpers.hpp"
@@ -197,21 +198,10 @@ int report(const std::vector<std::string>& args) {
       "launch config flown for the thesis's mass-property plots")(
       "no-thesis", po::bool_switch(&no_thesis), "leave out the thesis's mass-property plots")(
       "title", po::value<std::string>(&title), "page title (default: the campaign name)");
-  po::options_description hidden;
-  hidden.add_options()("results", po::value<std::string>(&results));
-  po::options_description all;
-  all.add(opts).add(hidden);
-  po::positional_options_description pos;
-  pos.add("results", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-  po::notify(vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n"
-              << "environment: FOOTPRINT_PYTHON (default /usr/bin/python3), FOOTPRINT_REPORT_SCRIPT (default\n"
-              << "  " << src << "/tools/report/make_report.py)\n";
-    return 0;
-  }
+  const auto vm = parse_command(args, opts, {{"results", po::value<std::string>(&results)}},
+                              "environment: FOOTPRINT_PYTHON (default /usr/bin/python3), FOOTPRINT_REPORT_SCRIPT (default\n  " +
+                                  src + "/tools/report/make_report.py)\n");
+  if (!vm) return 0;
   if (results.empty()) throw std::runtime_error("missing RESULTS.h5 (see footprint report --help)");
   if (out.empty()) throw std::runtime_error("missing --out DIR");
   if (!fs::is_regular_file(results)) throw std::runtime_error("cannot open " + results);

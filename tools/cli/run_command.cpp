@@ -8,6 +8,7 @@
 
 #include "cli/campaign_setup.hpp"
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "config/campaign_config.hpp"
 #include "mission/iip.hpp"
 #include "output/campaign_file.hpp"
@@ -97,22 +98,11 @@ int run(const std::vector<std::string>& args) {
       "shard", po::value<std::string>(&shard_text), "k/N: fly the runs whose id % N == k")(
       "resume", "continue an interrupted campaign from its journal")("quiet,q", "no progress display")(
       "set", po::value<std::vector<std::string>>(&sets)->composing(), "override a campaign value: key.path=value");
-  po::options_description hidden;
-  hidden.add_options()("campaign", po::value<std::string>(&campaign));
-  po::options_description all;
-  all.add(opts).add(hidden);
-  po::positional_options_description pos;
-  pos.add("campaign", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-  po::notify(vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return 0;
-  }
+  const auto vm = parse_command(args, opts, {{"campaign", po::value<std::string>(&campaign)}});
+  if (!vm) return 0;
   if (campaign.empty()) throw std::runtime_error("missing CAMPAIGN (see footprint run --help)");
   if (out.empty()) throw std::runtime_error("--out RESULTS.h5 is required");
-  const bool resume = vm.count("resume") > 0, quiet = vm.count("quiet") > 0;
+  const bool resume = vm->count("resume") > 0, quiet = vm->count("quiet") > 0;
 
   config::Document doc;
   config::CampaignSpec spec = config::load_campaign(campaign, sets, &doc);  // validated before any run

@@ -7,6 +7,7 @@
 
 #include "analysis/sample_adequacy.hpp"
 #include "output/analysis_tables.hpp"
+#include "output/analysis_columns.hpp"
 #include "output/h5_arrays.hpp"
 #include "output/h5_helpers.hpp"
 #include "output/version.hpp"
@@ -14,31 +15,17 @@
 namespace fp::output {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
+using columns::kDeg;
+using columns::deg_lon;
+using columns::col;
+using columns::scol;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 using assessment::Assessment;
 using assessment::GroupResult;
 
-double deg_lon(double lon) { return std::remainder(lon, 2 * std::numbers::pi) * kDeg; }
-
 /// Rows of [lat, lon] deg.
 void push_points(std::vector<double>& out, const std::vector<analysis::GeoPoint>& pts) {
   for (const auto& p : pts) out.insert(out.end(), {p.latitude * kDeg, deg_lon(p.longitude)});
-}
-
-template <class T, class F>
-std::vector<double> col(const std::vector<T>& rows, F f) {
-  std::vector<double> v;
-  v.reserve(rows.size());
-  for (const T& r : rows) v.push_back(f(r));
-  return v;
-}
-
-template <class T, class F>
-std::vector<std::string> scol(const std::vector<T>& rows, F f) {
-  std::vector<std::string> v;
-  for (const T& r : rows) v.push_back(f(r));
-  return v;
 }
 
 void vec(H5::Group& g, const std::string& name, const std::vector<double>& v, const std::string& units,

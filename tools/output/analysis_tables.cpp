@@ -4,33 +4,19 @@
 #include <limits>
 #include <numbers>
 
+#include "output/analysis_columns.hpp"
 #include "output/h5_arrays.hpp"
 #include "output/h5_helpers.hpp"
 
 namespace fp::output {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
+using columns::kDeg;
+using columns::deg_lon;
+using columns::col;
+using columns::scol;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 using assessment::Assessment;
-
-double deg_lon(double lon) { return std::remainder(lon, 2 * std::numbers::pi) * kDeg; }
-
-template <class T, class F>
-std::vector<double> col(const std::vector<T>& rows, F f) {
-  std::vector<double> v;
-  v.reserve(rows.size());
-  for (const T& r : rows) v.push_back(f(r));
-  return v;
-}
-
-template <class T, class F>
-std::vector<std::string> scol(const std::vector<T>& rows, F f) {
-  std::vector<std::string> v;
-  v.reserve(rows.size());
-  for (const T& r : rows) v.push_back(f(r));
-  return v;
-}
 
 void vec(H5::Group& g, const std::string& name, const std::vector<double>& v, const std::string& units,
          const std::string& description) {
