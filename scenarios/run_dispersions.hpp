@@ -65,8 +65,17 @@ struct DispersedMission {
   std::vector<double> values;  ///< the applied values, in DispersionSet::columns() order
 };
 
-/// The mission of run `run`. Throws what `rebuild` throws, or std::invalid_argument for a
-/// thrust or wind draw out of its domain (a non-positive factor).
+/// The values run `run` applies, in columns() order: a pure function of (seed, run) that does
+/// not throw, so a run whose values the mission refuses still records what it drew.
+std::vector<double> draw_values(const DispersionSet& set, std::uint64_t seed, std::uint64_t run);
+
+/// The mission with `values` (from draw_values) applied; the noise profiles come from the run's
+/// own streams. Throws what `rebuild` throws, or std::invalid_argument for a thrust or wind
+/// value out of its domain (a non-positive factor).
+vehicle::LaunchSpec dispersed_mission(const DispersionSet& set, const vehicle::LaunchSpec& nominal,
+                                      const std::vector<double>& values, std::uint64_t seed, std::uint64_t run);
+
+/// Both: the mission of run `run` and its values.
 DispersedMission disperse(const DispersionSet& set, const vehicle::LaunchSpec& nominal, std::uint64_t seed,
                           std::uint64_t run);
 

@@ -58,10 +58,10 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flig
     vehicle::PreparedLaunch dispersed;
     const vehicle::PreparedLaunch* launch = &ctx.launch;
     if (!ctx.dispersions.empty()) {
-      DispersedMission dm = disperse(ctx.dispersions, ctx.mission, ctx.seed, run);
-      rec.dispersed = std::move(dm.values);
-      dm.spec.vehicle.failure = sc.failure;
-      dispersed = vehicle::prepare_launch(dm.spec, ctx.launch, ctx.mission);
+      rec.dispersed = draw_values(ctx.dispersions, ctx.seed, run);  // recorded even if the mission refuses them
+      vehicle::LaunchSpec spec = dispersed_mission(ctx.dispersions, ctx.mission, rec.dispersed, ctx.seed, run);
+      spec.vehicle.failure = sc.failure;
+      dispersed = vehicle::prepare_launch(spec, ctx.launch, ctx.mission);
       launch = &dispersed;
     } else if (sc.failure.kind != vehicle::Failure::Kind::none) {
       dispersed = ctx.launch;
@@ -92,8 +92,14 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flig
               : r.broken_up                              ? "breakup"
                                                          : "end";
     if (r.impacted) {
-      double frontal = 0.0;  // the intact vehicle: the sum of its bodies' reference areas
-      for (const auto& b : model->aero_bodies) frontal += b.aero.geometry().reference_area();
+      // The intact vehicle: the reference areas of the bodies still attached at impact.
+      double frontal = 0.0;
+      for (std::size_t e = 0; e < model->elements.size(); ++e) {
+        const int b = model->elements[e].aero_body;
+        bool separated = false;
+        for (const auto& d : r.debris) separated = separated || d.element == static_cast<int>(e);
+        if (b >= 0 && !separated) frontal += model->aero_bodies[static_cast<std::size_t>(b)].aero.geometry().reference_area();
+      }
       Impact im = impact_of(env, r.final_time, vehicle::rigid_part(r.final_state), r.final_mass.mass, 0.0, frontal);
       im.body = Impact::Body::vehicle;
       im.body_name = model->name;

@@ -11,7 +11,7 @@ namespace {
 enum Kind { corner = 0, ignition = 1, cutoff = 2, jettison_kind = 3, failure_kind = 4 };
 
 Eigen::Matrix3d c_ib(const dynamics::Environment& env, const VehicleState& x) {
-  return (frames::dcm_from_quaternion(x.segment<4>(dynamics::idx::quaternion).normalized()) * env.c_vi).transpose();
+  return (frames::dcm_from_quaternion(x.segment<4>(dynamics::idx::quaternion)) * env.c_vi).transpose();
 }
 }  // namespace
 
@@ -60,6 +60,7 @@ VehicleEvents::VehicleEvents(const VehicleSystem& system, VehicleMode& mode,
 
 void VehicleEvents::schedule_at(double t, int kind, int index) {
   const Scheduled s{t, kind, index};
+  if (kind == ignition) ++pending_ignitions_;
   // Same time: cutoffs, then jettisons, then ignitions (a stage separates before the next lights).
   auto order = [](const Scheduled& a, const Scheduled& b) {
     static constexpr int rank[5] = {0, 3, 1, 2, 4};
@@ -83,10 +84,12 @@ void VehicleEvents::apply_failure(double t, VehicleState& x) {
     case FK::thrust_termination:
       for (std::size_t k = 0; k < model_->motors.size(); ++k)
         if (affected(k)) cut_off(k, t, x);
-      if (f.motor < 0)  // the whole vehicle is terminated: no later ignition either
+      if (f.motor < 0) {  // the whole vehicle is terminated: no later ignition either
         schedule_.erase(std::remove_if(schedule_.begin() + static_cast<long>(next_), schedule_.end(),
                                        [](const Scheduled& s) { return s.kind == ignition; }),
                         schedule_.end());
+        pending_ignitions_ = 0;
+      }
       break;
     case FK::partial_thrust_loss:
       for (std::size_t k = 0; k < model_->motors.size(); ++k)
@@ -133,10 +136,13 @@ double VehicleEvents::g(int i, double t, const VehicleState& x) const {
     }
     case insertion: {
       if (!std::isfinite(model_->cutoff_perigee_altitude) || !last_stage_burning()) return -1.0;
+      // Two-body perigee radius p / (1 + e), as in osculating_orbit, without its other elements.
       const dynamics::Environment& env = system_->environment();
-      const Orbit o = osculating_orbit(x.segment<3>(dynamics::idx::position), x.segment<3>(dynamics::idx::velocity),
-                                       gravity::gm(env.gravity), env.earth.equatorial_radius());
-      return o.perigee_altitude - model_->cutoff_perigee_altitude;
+      const Eigen::Vector3d r = x.segment<3>(dynamics::idx::position), v = x.segment<3>(dynamics::idx::velocity);
+      const double mu = gravity::gm(env.gravity);
+      const Eigen::Vector3d h = r.cross(v);
+      const double e = (v.cross(h) / mu - r / r.norm()).norm();
+      return h.squaredNorm() / mu / (1.0 + e) - env.earth.equatorial_radius() - model_->cutoff_perigee_altitude;
     }
     case fts:
       return std::isfinite(model_->fts_rate_limit) ? model_->fts_rate_limit - x.segment<3>(dynamics::idx::rate).norm() : 1.0;
@@ -155,8 +161,7 @@ void VehicleEvents::initialize(double t, const VehicleState& x) {
 }
 
 bool VehicleEvents::last_stage_burning() const {
-  for (std::size_t s = next_; s < schedule_.size(); ++s)
-    if (schedule_[s].kind == ignition) return false;
+  if (pending_ignitions_ > 0) return false;
   for (std::size_t k = 0; k < model_->motors.size(); ++k)
     if (mode_->burning[k]) return true;
   return false;
@@ -246,6 +251,7 @@ propagation::EventAction VehicleEvents::action(int i, double t, VehicleState& x)
         const Scheduled s = schedule_[next_++];
         const std::size_t k = static_cast<std::size_t>(s.index);
         if (s.kind == ignition) {
+          --pending_ignitions_;
           mode_->burning[k] = true;
           mode_->ignited_at[k] = s.t;
           timeline_.push_back({"ignition " + model_->motors[k].spec.name, t, x});

@@ -77,6 +77,7 @@ class VehicleEvents {
   std::vector<Separation> separations_;
   std::vector<TimelineEntry> timeline_;
   bool impacted_ = false, in_orbit_ = false, terminated_ = false;
+  int pending_ignitions_ = 0;  ///< ignitions scheduled and not yet done
 };
 
 /// Perigee and apogee altitudes (m above the equatorial radius a) of the osculating two-body

@@ -37,7 +37,11 @@ sleep 2; kill -9 "$(cat $tmp/pid)" 2>/dev/null || true; wait
 check "a second start without --resume refuses to overwrite" "! $fp run $camp --out $tmp/cut.h5 --runs 40 --quiet 2>/dev/null"
 check "--resume completes the killed campaign" "$fp run $camp --out $tmp/cut.h5 --runs 40 --threads 1 --resume --quiet > /dev/null"
 # The same values (and attributes) in two files; the storage layout (extendible or not) may differ.
-same() { diff <(h5dump -d "$1" -y "$2" | tail -n +2 | grep -v DATASPACE) <(h5dump -d "$1" -y "$3" | tail -n +2 | grep -v DATASPACE) > /dev/null; }
+# Fails if the dataset is missing from either file.
+same() {
+  h5dump -d "$1" -y "$2" > "$tmp/a.txt" && h5dump -d "$1" -y "$3" > "$tmp/b.txt" || return 1
+  diff <(tail -n +2 "$tmp/a.txt" | grep -v DATASPACE) <(tail -n +2 "$tmp/b.txt" | grep -v DATASPACE) > /dev/null
+}
 for d in /impacts/position_g /impacts/body_name /runs/end /runs/failure_time /runs/dispersed; do
   check "resumed = uninterrupted: $d" "same $d $tmp/full.h5 $tmp/cut.h5"
 done

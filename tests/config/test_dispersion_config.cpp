@@ -144,4 +144,8 @@ TEST_CASE("a run whose draw the mission refuses is recorded as failed, with the 
   CHECK(r.end == "error");
   CHECK_THAT(r.reason, Contains("vehicle.elements[3].parts[0].shell.mass"));
   CHECK(r.impacts.empty());
+  // What it drew is recorded, so the run has its row in the runs table like any other.
+  REQUIRE(r.dispersed.size() == 1);
+  CHECK(r.dispersed[0] == scenarios::draw_values(c.dispersions, c.seed, 0)[0]);
+  CHECK(r.dispersed[0] < 0.0);
 }

@@ -160,10 +160,13 @@ int run(const std::vector<std::string>& args) {
   const auto index = scenarios::index_journal(journal_path);
   output::CampaignHeader h{spec.name, doc.text, spec.mission_document.text, spec.mission_path,
                            spec.seed, spec.runs, ro.shard, ro.shard_count, spec.dispersions.columns()};
-  output::write_campaign(out, h, index.size(), [&](const std::function<void(const scenarios::RunRecord&)>& f) {
+  // Written under a temporary name and renamed when complete: a results file is never half written.
+  const std::string partial = out + ".partial";
+  output::write_campaign(partial, h, index.size(), [&](const std::function<void(const scenarios::RunRecord&)>& f) {
     scenarios::for_each_record(journal_path, index, f);
   });
-  record_histories(out, spec.record, ctx, journal_path, index);
+  record_histories(partial, spec.record, ctx, journal_path, index);
+  std::filesystem::rename(partial, out);
   const double rate = summary.progress.elapsed > 0 ? summary.progress.done / summary.progress.elapsed : 0.0;
   std::printf("%s: %zu runs in the results (%llu flown now in %.1f s, %.1f runs/s, %.0f steps and %.0f RHS evaluations per run)\n",
               out.c_str(), index.size(), static_cast<unsigned long long>(summary.progress.done), summary.progress.elapsed,

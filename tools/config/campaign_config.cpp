@@ -127,7 +127,7 @@ CampaignSpec read_campaign(MapReader& root, const std::string& path, const std::
       c.fragments.push_back(fc);
     });
   }
-  c.dispersions = read_dispersions(m, c.mission_document, c.mission);
+  c.dispersions = read_dispersions(m, c.mission_document, c.mission, c.seed);
   if (auto r = m.optional_map("record")) {
     c.record.sample_interval = r->number_or("sample_interval", 1.0, Range{1e-3, 1e4});
     c.record.nominal = r->boolean_or("nominal", true);

@@ -176,7 +176,8 @@ dispersions::Distribution read_distribution(MapReader m, double scale) {
               "{truncated_normal: [mean, sigma, lo, hi]}, {triangular: [a, mode, b]} or {lognormal: [median, factor]}");
 }
 
-scenarios::DispersionSet read_dispersions(MapReader& c, const Document& doc, const vehicle::LaunchSpec& mission) {
+scenarios::DispersionSet read_dispersions(MapReader& c, const Document& doc, const vehicle::LaunchSpec& mission,
+                                          std::uint64_t seed) {
   scenarios::DispersionSet set;
   YAML::Node root = YAML::Load(doc.text);
   Rebuilder rebuild{doc.text, doc.file, doc.directory, resolved_propellants(root, mission), {}};
@@ -197,7 +198,7 @@ scenarios::DispersionSet read_dispersions(MapReader& c, const Document& doc, con
     std::vector<std::pair<std::string, double>> values;
     for (const auto& k : set.keys)
       values.emplace_back(k.dispersion.key_path, k.dispersion.mode == dispersions::Mode::value
-                                                     ? dispersions::apply(k.dispersion, 0.0, 1, 0).value
+                                                     ? dispersions::apply(k.dispersion, 0.0, seed, 0).value
                                                      : k.nominal);
     try {
       set.rebuild(values);

@@ -26,8 +26,9 @@ dispersions::Distribution read_distribution(MapReader m, double scale);
 
 /// Reads the dispersion sections of the campaign map `campaign` (absent sections: none). The
 /// key paths are checked against the base mission: each must exist there (or use `value:`), and
-/// the mission rebuilt with every key at its nominal value must validate.
+/// the mission rebuilt with every key at its nominal value (run 0's draw of the campaign `seed`
+/// for a `value:` key) must validate.
 scenarios::DispersionSet read_dispersions(MapReader& campaign, const Document& mission_document,
-                                          const vehicle::LaunchSpec& mission);
+                                          const vehicle::LaunchSpec& mission, std::uint64_t seed);
 
 }  // namespace fp::config
