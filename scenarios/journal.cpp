@@ -103,20 +103,6 @@ bool parse_journal_line(const std::string& line, RunRecord& r) {
   }
 }
 
-std::map<std::uint64_t, RunRecord> read_journal(const std::string& path) {
-  std::map<std::uint64_t, RunRecord> out;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (in.eof()) break;  // no newline: a torn last line
-    line += '\n';
-    RunRecord r;
-    if (parse_journal_line(line, r)) out[r.run] = std::move(r);
-  }
-  return out;
-}
-
 std::map<std::uint64_t, std::uint64_t> index_journal(const std::string& path) {
   std::map<std::uint64_t, std::uint64_t> out;
   std::ifstream in(path, std::ios::binary);
@@ -146,6 +132,13 @@ void for_each_record(const std::string& path, const std::map<std::uint64_t, std:
       throw std::runtime_error(path + ": the journal changed while it was being read (run " + std::to_string(id) + ")");
     f(r);
   }
+}
+
+std::map<std::uint64_t, RunRecord> read_journal(const std::string& path) {
+  std::map<std::uint64_t, RunRecord> out;
+  const auto index = index_journal(path);  // empty if the journal does not exist
+  if (!index.empty()) for_each_record(path, index, [&](const RunRecord& r) { out[r.run] = r; });
+  return out;
 }
 
 JournalWriter::JournalWriter(const std::string& path) : path_(path) {

@@ -2,6 +2,7 @@
 
 #include "gravity/model.hpp"
 #include "mission/simulation.hpp"
+#include "mission/two_body.hpp"
 
 namespace fp::mission {
 
@@ -15,13 +16,10 @@ IipSolver::IipSolver(const dynamics::Environment& env, propagation::Settings int
 
 InstantaneousImpact IipSolver::operator()(double t, const Eigen::Vector3d& r_i, const Eigen::Vector3d& v_i) const {
   InstantaneousImpact out;
-  // An orbit never lands: the two-body perigee radius a (1 - e) against the polar radius.
+  // An orbit never lands: its two-body perigee is above the polar radius.
   const double mu = gravity::gm(vacuum_->gravity);
-  const Eigen::Vector3d h = r_i.cross(v_i);
   const double energy = 0.5 * v_i.squaredNorm() - mu / r_i.norm();
-  const Eigen::Vector3d e = v_i.cross(h) / mu - r_i.normalized();
-  const double p = h.squaredNorm() / mu;
-  const double perigee = p / (1.0 + e.norm());
+  const double perigee = perigee_radius(r_i, v_i, mu);
   const double polar = vacuum_->earth.equatorial_radius() * (1.0 - vacuum_->earth.flattening());
   if (energy < 0.0 && perigee > polar + vacuum_->terrain_height) return out;
 

@@ -5,6 +5,7 @@
 
 #include "aero/zero_lift_drag.hpp"
 #include "mission/flight_events.hpp"
+#include "mission/two_body.hpp"
 
 namespace fp::vehicle {
 namespace {
@@ -136,13 +137,10 @@ double VehicleEvents::g(int i, double t, const VehicleState& x) const {
     }
     case insertion: {
       if (!std::isfinite(model_->cutoff_perigee_altitude) || !last_stage_burning()) return -1.0;
-      // Two-body perigee radius p / (1 + e), as in osculating_orbit, without its other elements.
       const dynamics::Environment& env = system_->environment();
-      const Eigen::Vector3d r = x.segment<3>(dynamics::idx::position), v = x.segment<3>(dynamics::idx::velocity);
-      const double mu = gravity::gm(env.gravity);
-      const Eigen::Vector3d h = r.cross(v);
-      const double e = (v.cross(h) / mu - r / r.norm()).norm();
-      return h.squaredNorm() / mu / (1.0 + e) - env.earth.equatorial_radius() - model_->cutoff_perigee_altitude;
+      return mission::perigee_radius(x.segment<3>(dynamics::idx::position), x.segment<3>(dynamics::idx::velocity),
+                                     gravity::gm(env.gravity)) -
+             env.earth.equatorial_radius() - model_->cutoff_perigee_altitude;
     }
     case fts:
       return std::isfinite(model_->fts_rate_limit) ? model_->fts_rate_limit - x.segment<3>(dynamics::idx::rate).norm() : 1.0;
