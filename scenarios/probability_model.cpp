@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <queue>
 #include <stdexcept>
 
 #include "scenarios/failure_model.hpp"
@@ -21,12 +22,17 @@ bool nominal_kind(const FailureMode& m) { return m.kind == vehicle::Failure::Kin
 
 /// Spreads `runs` over the strata: min_runs each, the rest in proportion to `score` by the
 /// largest remainder (ties to the lower index), so the result is deterministic and sums exactly.
-std::vector<std::uint64_t> apportion(const std::vector<double>& score, std::uint64_t runs, std::uint64_t min_runs) {
-  const std::uint64_t floor_total = min_runs * score.size();
+std::uint64_t require_floor(std::size_t strata, std::uint64_t runs, std::uint64_t min_runs) {
+  const std::uint64_t floor_total = min_runs * strata;
   if (runs < floor_total)
-    throw std::invalid_argument(std::to_string(runs) + " runs cannot give each of the " + std::to_string(score.size()) +
+    throw std::invalid_argument(std::to_string(runs) + " runs cannot give each of the " + std::to_string(strata) +
                                 " strata its " + std::to_string(min_runs) + " runs (sampling.min_runs): at least " +
                                 std::to_string(floor_total) + " runs are needed");
+  return floor_total;
+}
+
+std::vector<std::uint64_t> apportion(const std::vector<double>& score, std::uint64_t runs, std::uint64_t min_runs) {
+  const std::uint64_t floor_total = require_floor(score.size(), runs, min_runs);
   const double total = std::accumulate(score.begin(), score.end(), 0.0);
   const std::uint64_t rest = runs - floor_total;
   std::vector<std::uint64_t> n(score.size(), min_runs);
@@ -42,6 +48,35 @@ std::vector<std::uint64_t> apportion(const std::vector<double>& score, std::uint
   std::stable_sort(remainder.begin(), remainder.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   for (std::size_t j = 0; given < rest; ++j, ++given) ++n[remainder[j % remainder.size()].second];
   return n;
+}
+
+/// Neyman's allocation in whole runs: min_runs each, then every further run to the stratum whose
+/// variance term (P sigma)^2 / n it lowers most. The objective is separable and convex in n_s, so
+/// this greedy order gives the integer optimum (Fox 1966), not just a rounding of n_s ~ P sigma.
+std::vector<std::uint64_t> neyman_apportion(const std::vector<double>& score, std::uint64_t runs, std::uint64_t min_runs) {
+  std::vector<std::uint64_t> n(score.size(), min_runs);
+  auto gain = [&](std::size_t k) {
+    const double x = score[k] * score[k], m = static_cast<double>(n[k]);
+    return x / m - x / (m + 1);
+  };
+  std::priority_queue<std::pair<double, std::size_t>> next;
+  for (std::size_t k = 0; k < score.size(); ++k) next.emplace(gain(k), k);
+  for (std::uint64_t given = require_floor(score.size(), runs, min_runs); given < runs; ++given) {
+    const std::size_t k = next.top().second;
+    next.pop();
+    ++n[k];
+    next.emplace(gain(k), k);
+  }
+  return n;
+}
+
+double neyman_spread(const Sampling& sampling, const Stratum& s) {
+  const auto it = sampling.spread.find(s.label);
+  if (it == sampling.spread.end())
+    throw std::invalid_argument("the pilot has no stratum '" + s.label + "': it was flown with another probability model");
+  if (!(it->second >= 0 && std::isfinite(it->second)))
+    throw std::invalid_argument("the pilot's spread of stratum '" + s.label + "' is " + fmt(it->second) + ", not a standard deviation");
+  return it->second;
 }
 
 }  // namespace
@@ -157,9 +192,14 @@ StrataPlan::StrataPlan(const ProbabilityModel& model, const FailureModel& modes,
     std::vector<double> score;
     for (const Stratum& s : strata_) {
       if (sampling.allocation == Sampling::Allocation::equal) score.push_back(1.0);
+      else if (sampling.allocation == Sampling::Allocation::neyman) score.push_back(s.probability * neyman_spread(sampling, s));
       else score.push_back(s.probability * (s.phase >= 0 ? sampling.failure_factor : 1.0));
     }
-    n = apportion(score, runs, std::max<std::uint64_t>(1, sampling.min_runs));
+    if (sampling.allocation == Sampling::Allocation::neyman && !(std::accumulate(score.begin(), score.end(), 0.0) > 0))
+      throw std::invalid_argument("the pilot shows no spread in any stratum (every pilot run gave the same value): Neyman "
+                                  "allocation has nothing to go on; allocate proportionally until runs meet people");
+    const std::uint64_t floor = std::max<std::uint64_t>(1, sampling.min_runs);
+    n = sampling.allocation == Sampling::Allocation::neyman ? neyman_apportion(score, runs, floor) : apportion(score, runs, floor);
   }
   std::uint64_t first = 0;
   for (std::size_t k = 0; k < strata_.size(); ++k) {
@@ -175,6 +215,16 @@ int StrataPlan::stratum_of(std::uint64_t run) const {
   if (it == strata_.begin() || run >= strata_.back().first_run + strata_.back().runs)
     throw std::out_of_range("run " + std::to_string(run) + " lies outside the campaign's strata");
   return static_cast<int>(it - strata_.begin()) - 1;
+}
+
+double predicted_variance(const StrataPlan& plan, const std::map<std::string, double>& spread) {
+  double v = 0;
+  for (const Stratum& s : plan.strata()) {
+    const auto it = spread.find(s.label);
+    if (it == spread.end() || s.runs == 0) continue;
+    v += s.probability * s.probability * it->second * it->second / static_cast<double>(s.runs);
+  }
+  return v;
 }
 
 double draw_failure_time(const Stratum& s, dispersions::Stream& stream) {

@@ -5,7 +5,7 @@
 /// over failure modes. Each stratum s = (mode, phase) has the probability P(s) per flight; the
 /// nominal stratum has 1 - Pf. Sampling allocates the campaign's runs to the strata (in
 /// proportion to P(s), optionally with the failure strata oversampled; equally; or by explicit
-/// counts), and each run carries the weight P(s) / n_s of its stratum, so the weighted sums of
+/// counts, or Neyman's n_s ~ P(s) sigma_s with the spreads sigma_s of a pilot campaign), and each run carries the weight P(s) / n_s of its stratum, so the weighted sums of
 /// the analysis are the stratified estimator sum_s P(s) mean_s(X) whatever the allocation.
 /// Runs are assigned to strata in contiguous blocks of run ids: a run's stratum is a pure
 /// function of (model, allocation, run count, run id).
@@ -55,7 +55,7 @@ std::vector<PhaseProbability> phase_probabilities(const ProbabilityModel& model)
 
 /// How the runs are spread over the strata.
 struct Sampling {
-  enum class Allocation { proportional, equal, counts };
+  enum class Allocation { proportional, equal, counts, neyman };
   Allocation allocation = Allocation::proportional;
   /// proportional: failure strata get this many times their share of P (oversampling).
   double failure_factor = 1.0;
@@ -63,6 +63,11 @@ struct Sampling {
   std::uint64_t min_runs = 2;
   /// counts: runs per stratum label ("nominal", "MODE@PHASE"); must cover every stratum.
   std::map<std::string, std::uint64_t> counts;
+  /// neyman: the standard deviation sigma_s of the estimated quantity (casualties per run) in
+  /// each stratum, by label, from a pilot campaign; n_s ~ P(s) sigma_s, which minimises the
+  /// estimator's variance sum_s P(s)^2 sigma_s^2 / n_s for the total run count (Cochran 1977,
+  /// sect. 5.5). A stratum whose pilot showed no spread gets min_runs.
+  std::map<std::string, double> spread;
 };
 
 struct Stratum {
@@ -95,6 +100,10 @@ class StrataPlan {
   std::vector<PhaseProbability> phases_;
   std::vector<Stratum> strata_;
 };
+
+/// The stratified estimator's variance sum_s P(s)^2 sigma_s^2 / n_s for the plan's allocation
+/// and the spreads sigma_s by stratum label (a label without a spread counts as 0).
+double predicted_variance(const StrataPlan& plan, const std::map<std::string, double>& spread);
 
 /// A failure time in [start, end] from the conditional density of a constant failure rate
 /// lambda there (a truncated exponential; uniform as lambda (end - start) -> 0). One word.

@@ -78,5 +78,26 @@ print(\"proportional %.3g +- %.2g, oversampled %.3g +- %.2g\" % (a, sa, b, sb))
 assert a > 0 and b > 0
 assert abs(a - b) <= 1.96 * math.hypot(sa, sb)
 assert sb < sa' $tmp/pa.h5 $tmp/oa.h5"
+# Neyman allocation from the oversampled pilot: explicit counts for the same runs, a smaller
+# predicted standard error than the pilot's allocation, and a campaign that flies with them.
+allocate_from_pilot() {
+  $fp allocate $strata --pilot $tmp/oa.h5 --set campaign.sampling.failure_factor=20 --out $tmp/ney.yaml 2> $tmp/ney.txt || return 1
+  grep -q 'allocation: counts' $tmp/ney.yaml || return 1
+  [ "$(awk -F': ' '/^    "/ { n += $2 } END { print n }' $tmp/ney.yaml)" = 200 ] || return 1
+  /usr/bin/python3 - $tmp/ney.txt <<'PY'
+import re, sys
+now, ney = map(float, re.search(r"runs: (\S+) with the campaign.s allocation, (\S+) with Neyman", open(sys.argv[1]).read()).groups())
+print("predicted SE of Ec: pilot allocation %.3g, Neyman %.3g" % (now, ney))
+assert 0 < ney <= now
+PY
+}
+fly_allocated() {
+  local set
+  set=$(sed -n "s/^# --set '\(.*\)'$/\1/p" $tmp/ney.yaml)
+  [ -n "$set" ] && $fp run $strata --out $tmp/n.h5 --quiet --set "$set" > /dev/null && h5dump -d /strata/runs $tmp/n.h5 > /dev/null
+}
+check "allocate: Neyman counts from a pilot" allocate_from_pilot
+check "the campaign flies with the allocated counts" fly_allocated
+check "allocate refuses a pilot of another probability model" "! $fp allocate $strata --pilot $tmp/oa.h5 --set campaign.probability.pf=0.2 2> $tmp/err.txt && grep -q 'another probability model' $tmp/err.txt"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

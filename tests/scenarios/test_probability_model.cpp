@@ -141,6 +141,57 @@ TEST_CASE("counts allocation and refused plans", "[probability]") {
   CHECK_THROWS_WITH(StrataPlan(p, modes, prop, 20), Catch::Contains("at least 25 runs"));
 }
 
+TEST_CASE("Neyman allocation minimises the stratified variance", "[probability]") {
+  const FailureModel modes = three_modes();
+  const ProbabilityModel p = two_phases(0.02);
+  Sampling ney;
+  ney.allocation = Sampling::Allocation::neyman;
+  ney.min_runs = 2;
+  ney.spread = {{"nominal", 1e-6}, {"cutoff@boost", 0.4}, {"tumble@boost", 0.05}, {"cutoff@upper", 0.0}, {"tumble@upper", 0.01}};
+  const std::uint64_t n = 2000;
+  const StrataPlan plan(p, modes, ney, n);
+  std::uint64_t total = 0;
+  for (const auto& s : plan.strata()) total += s.runs;
+  CHECK(total == n);
+  CHECK(plan.strata()[3].runs == 2);  // no spread in the pilot: min_runs
+  // Continuous optimum (Cochran 5.26): V_min = (sum P sigma)^2 / n over the free runs.
+  double sum = 0;
+  for (const auto& s : plan.strata()) sum += s.probability * ney.spread.at(s.label);
+  const double v = predicted_variance(plan, ney.spread);
+  CHECK(v >= sum * sum / static_cast<double>(n) * (1 - 1e-12));
+  CHECK(v == Approx(sum * sum / static_cast<double>(n - 10)).epsilon(0.02));
+  // No single move of a run between two strata (keeping min_runs) lowers the variance.
+  auto variance = [&](const std::vector<std::uint64_t>& runs) {
+    double x = 0;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const double ps = plan.strata()[k].probability * ney.spread.at(plan.strata()[k].label);
+      x += ps * ps / static_cast<double>(runs[k]);
+    }
+    return x;
+  };
+  std::vector<std::uint64_t> base;
+  for (const auto& s : plan.strata()) base.push_back(s.runs);
+  CHECK(variance(base) == Approx(v).epsilon(1e-12));
+  for (std::size_t from = 0; from < base.size(); ++from)
+    for (std::size_t to = 0; to < base.size(); ++to) {
+      if (from == to || base[from] <= 2) continue;
+      auto moved = base;
+      --moved[from], ++moved[to];
+      CHECK(variance(moved) >= v * (1 - 1e-12));
+    }
+  // ... and it beats the proportional allocation with the same runs.
+  Sampling prop;
+  const StrataPlan pp(p, modes, prop, n);
+  CHECK(predicted_variance(pp, ney.spread) > 2 * v);
+  // Refused: a stratum missing from the pilot, a pilot without any spread.
+  Sampling missing = ney;
+  missing.spread.erase("tumble@upper");
+  CHECK_THROWS_WITH(StrataPlan(p, modes, missing, n), Catch::Contains("no stratum 'tumble@upper'"));
+  Sampling flat = ney;
+  for (auto& [label, sigma] : flat.spread) sigma = 0;
+  CHECK_THROWS_WITH(StrataPlan(p, modes, flat, n), Catch::Contains("no spread"));
+}
+
 TEST_CASE("the probability model refuses what it cannot mean", "[probability]") {
   const FailureModel modes = three_modes();
   ProbabilityModel p = two_phases(1.2);

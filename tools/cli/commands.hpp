@@ -10,6 +10,7 @@ int gravity(const std::vector<std::string>& args);
 int run(const std::vector<std::string>& args);
 int replay(const std::vector<std::string>& args);
 int merge(const std::vector<std::string>& args);
+int allocate(const std::vector<std::string>& args);
 int analyze(const std::vector<std::string>& args);
 /// `footprint export` (export is a C++ keyword).
 int export_files(const std::vector<std::string>& args);

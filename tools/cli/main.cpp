@@ -1,4 +1,4 @@
-/// footprint: the command-line tool. Subcommands: simulate, validate, gravity, run, replay, merge, analyze, export, report.
+/// footprint: the command-line tool. Subcommands: simulate, validate, gravity, run, replay, merge, allocate, analyze, export, report.
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -20,6 +20,7 @@ void usage(std::ostream& o) {
        "                                                              a Monte Carlo campaign\n"
        "  replay RESULTS.h5 RUN_ID --out RUN.h5                       re-fly one run, full history\n"
        "  merge OUT.h5 SHARD.h5 ...                                   join the shards of a campaign\n"
+       "  allocate CAMPAIGN.yaml --pilot ANALYSIS.h5 [--runs N]     Neyman allocation from a pilot\n"
        "  analyze RESULTS.h5 [--config ANALYSIS.yaml] --out ANALYSIS.h5\n"
        "                                                              footprints, Ec, risk, IIP crossings\n"
        "  export ANALYSIS.h5 [--kml F] [--geojson F] [--csv F]        map layers for GIS tools\n"
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
     if (cmd == "run") return fp::cli::run(args);
     if (cmd == "replay") return fp::cli::replay(args);
     if (cmd == "merge") return fp::cli::merge(args);
+    if (cmd == "allocate") return fp::cli::allocate(args);
     if (cmd == "analyze") return fp::cli::analyze(args);
     if (cmd == "export") return fp::cli::export_files(args);
     if (cmd == "report") return fp::cli::report(args);

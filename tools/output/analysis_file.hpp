@@ -97,6 +97,7 @@
 ///                    site_altitude (m): its first sample, the launch site
 ///
 /// Every top-level group carries the attribute campaign_name.
+#include <map>
 #include <string>
 
 #include "assessment/assessment.hpp"
@@ -113,5 +114,17 @@ void write_analysis(const std::string& path, const assessment::Assessment& a);
 /// destruct lines (into settings.destruct_lines) and crossings. Grids and casualty tables are
 /// not read. Throws std::runtime_error naming `path` if it is not an analysis file.
 assessment::Assessment read_analysis(const std::string& path);
+
+/// A stratum of a pilot analysis: its P(s), usable runs and the standard deviation of the
+/// casualties per run in it (sqrt(n_s) times the stratum mean's standard error).
+struct PilotStratum {
+  double probability = 0;
+  std::size_t runs = 0;
+  double spread = 0;
+};
+/// The strata of ANALYSIS.h5 by label, for Neyman allocation. Throws std::runtime_error naming
+/// `path` if it is no analysis file, has no strata (a campaign without a probability model) or
+/// no casualty estimate (an analysis without population).
+std::map<std::string, PilotStratum> read_pilot_strata(const std::string& path);
 
 }  // namespace fp::output

@@ -215,4 +215,34 @@ Assessment read_analysis(const std::string& path) {
   return a;
 }
 
+std::map<std::string, PilotStratum> read_pilot_strata(const std::string& path) {
+  H5::Exception::dontPrint();
+  std::map<std::string, PilotStratum> out;
+  try {
+    const H5::H5File f(path, H5F_ACC_RDONLY);
+    const H5::Group root = f.openGroup("/");
+    if (!root.attrExists("format") || read_string_attribute(root, "format") != "footprint-analysis")
+      throw std::runtime_error("no format = footprint-analysis attribute");
+    if (!f.nameExists("/strata")) throw std::runtime_error("no /strata: the campaign has no probability model");
+    const H5::Group g = f.openGroup("/strata");
+    if (!g.nameExists("conditional_ec_standard_error"))
+      throw std::runtime_error("no casualty estimate per stratum: analyse the pilot with a population");
+    const auto label = read_strings(g, "label");
+    const std::size_t n = label.size();
+    const auto prob = read_values(g, "probability", n), runs = read_values(g, "runs", n);
+    const auto se = read_values(g, "conditional_ec_standard_error", n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto r = static_cast<std::size_t>(runs[k]);
+      // A stratum with fewer than 2 usable runs has no sample variance: it shows no spread.
+      const double spread = r >= 2 && std::isfinite(se[k]) ? se[k] * std::sqrt(static_cast<double>(r)) : 0.0;
+      out[label[k]] = {prob[k], r, spread};
+    }
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(path + " is not a footprint analysis file (" + e.getDetailMsg() + ")");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  return out;
+}
+
 }  // namespace fp::output
