@@ -22,14 +22,16 @@ Eigen::Matrix3d commanded_dcm(const AttitudeProgramme& p, double t, const Eigen:
                               double airspeed) {
   if (p.mode == AttitudeProgramme::Mode::gravity_turn && t >= p.turn_start && t < p.turn_end &&
       airspeed > p.turn_min_airspeed) {
-    // Body X along the air-relative velocity: yaw and pitch of that direction in V (NED).
-    const Eigen::Vector3d d = v_air_v / airspeed;
-    frames::EulerAngles e;
-    e.yaw = std::atan2(d.y(), d.x());
-    e.pitch = std::asin(std::clamp(-d.z(), -1.0, 1.0));
-    return frames::dcm_from_euler(e);
+    return dcm_along(v_air_v / airspeed);  // body X along the air-relative velocity
   }
   return frames::dcm_from_euler(p.programmed(t));
+}
+
+Eigen::Matrix3d dcm_along(const Eigen::Vector3d& d) {
+  frames::EulerAngles e;  // yaw and pitch of the direction in V (NED)
+  e.yaw = std::atan2(d.y(), d.x());
+  e.pitch = std::asin(std::clamp(-d.z(), -1.0, 1.0));
+  return frames::dcm_from_euler(e);
 }
 
 Eigen::Vector3d attitude_error(const Eigen::Matrix3d& c_bv, const Eigen::Matrix3d& c_cv) {

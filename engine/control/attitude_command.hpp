@@ -34,6 +34,9 @@ struct AttitudeProgramme {
 Eigen::Matrix3d commanded_dcm(const AttitudeProgramme& p, double t,
                               const Eigen::Vector3d& v_air_v, double airspeed);
 
+/// C_CV with the body X axis along the unit direction d given in V (NED), bank 0.
+Eigen::Matrix3d dcm_along(const Eigen::Vector3d& d);
+
 /// Small-angle attitude error of the body relative to the command, in B (rad):
 /// C_BC = C_BV C_CV^T ~ I - [e x].
 Eigen::Vector3d attitude_error(const Eigen::Matrix3d& c_bv, const Eigen::Matrix3d& c_cv);

@@ -18,6 +18,7 @@ std::string to_string(Status s) {
     case Status::step_collapse: return "step_collapse";
     case Status::step_limit: return "step_limit";
     case Status::integrator_error: return "integrator_error";
+    case Status::guidance_failure: return "guidance_failure";
   }
   return "?";
 }

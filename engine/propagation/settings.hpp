@@ -30,6 +30,7 @@ enum class Status {
   step_collapse,     ///< the adaptive step fell below min_step
   step_limit,        ///< max_steps accepted steps without finishing
   integrator_error,  ///< the stepper or a model threw
+  guidance_failure,  ///< the closed-loop guidance found no solution or did not converge
 };
 
 std::string to_string(Method m);

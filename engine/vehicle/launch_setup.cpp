@@ -1,5 +1,10 @@
 #include "vehicle/launch_setup.hpp"
 
+#include <stdexcept>
+
+#include "gravity/model.hpp"
+#include "guidance/target.hpp"
+
 namespace fp::vehicle {
 namespace {
 
@@ -14,8 +19,22 @@ PreparedLaunch finish(const LaunchSpec& spec, const mission::MissionSpec& ms,
                       std::shared_ptr<const dynamics::Environment> env) {
   PreparedLaunch p;
   p.environment = std::move(env);
-  p.vehicle = std::make_shared<const VehicleModel>(spec.vehicle);
-  p.pad = pad_state(*p.vehicle, *p.environment, spec.attitude, spec.site);
+  VehicleModel vehicle = spec.vehicle;
+  p.pad = pad_state(vehicle, *p.environment, spec.attitude, spec.site);
+  if (vehicle.upfg.enabled) {
+    // The target orbit's plane passes through the pad at liftoff (an instantaneous window).
+    PoweredGuidance& g = vehicle.upfg;
+    try {
+      const Eigen::Vector3d normal =
+          guidance::plane_through(p.pad.segment<3>(dynamics::idx::position), g.inclination, g.ascending);
+      g.target = guidance::perigee_insertion(g.perigee_altitude, g.apogee_altitude, p.environment->earth.equatorial_radius(),
+                                             gravity::gm(p.environment->gravity), normal);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("vehicle.guidance.upfg.target: ") + e.what());
+    }
+    g.target.freeze_tgo = g.freeze_tgo;
+  }
+  p.vehicle = std::make_shared<const VehicleModel>(std::move(vehicle));
   p.pad.segment<3>(dynamics::idx::rate) = spec.body_rate;
   p.flight.integrator = ms.integrator;
   p.flight.max_time = ms.max_time;

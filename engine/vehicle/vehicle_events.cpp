@@ -9,7 +9,6 @@
 
 namespace fp::vehicle {
 namespace {
-enum Kind { corner = 0, ignition = 1, cutoff = 2, jettison_kind = 3, failure_kind = 4 };
 
 Eigen::Matrix3d c_ib(const dynamics::Environment& env, const VehicleState& x) {
   return (frames::dcm_from_quaternion(x.segment<4>(dynamics::idx::quaternion)) * env.c_vi).transpose();
@@ -55,6 +54,20 @@ VehicleEvents::VehicleEvents(const VehicleSystem& system, VehicleMode& mode,
   const Failure& f = m.failure;
   if (f.kind != FK::none && f.kind != FK::no_separation && std::isfinite(f.time) && f.time > 0.0)
     schedule_at(f.time, failure_kind, 0);
+  if (m.upfg.enabled) {
+    schedule_at(m.upfg.start, guidance_kind, 0);
+    std::array<mass::PropellantState, kMaxTanks> empty{};
+    for (std::size_t e = 0; e < m.elements.size(); ++e) {
+      mass::Assembly piece;
+      for (std::size_t c : m.elements[e].components) {
+        mass::Component comp = m.stack.component(c);
+        comp.attached = true;
+        piece.add(comp);
+      }
+      if (!m.elements[e].components.empty())
+        element_dry_mass_[e] = piece.evaluate(std::span<const mass::PropellantState>(empty.data(), empty.size())).mass;
+    }
+  }
   separations_.reserve(m.elements.size());
   timeline_.reserve(4 * m.motors.size() + 2 * m.elements.size() + 8);
 }
@@ -64,7 +77,8 @@ void VehicleEvents::schedule_at(double t, int kind, int index) {
   if (kind == ignition) ++pending_ignitions_;
   // Same time: cutoffs, then jettisons, then ignitions (a stage separates before the next lights).
   auto order = [](const Scheduled& a, const Scheduled& b) {
-    static constexpr int rank[5] = {0, 3, 1, 2, 4};
+    // A guidance cycle after the ignitions of its instant (it models the burns that follow).
+    static constexpr int rank[7] = {0, 3, 1, 2, 4, 5, 1};
     return a.t < b.t || (a.t == b.t && rank[a.kind] < rank[b.kind]);
   };
   schedule_.insert(std::upper_bound(schedule_.begin() + static_cast<long>(next_), schedule_.end(), s, order), s);
@@ -80,6 +94,7 @@ void VehicleEvents::apply_failure(double t, VehicleState& x) {
   const Failure& f = model_->failure;
   const std::size_t entry = timeline_.size();
   timeline_.push_back({"failure " + to_string(f.kind), t, x});
+  failed_ = true;
   auto affected = [&](std::size_t k) { return f.motor < 0 ? mode_->burning[k] : static_cast<int>(k) == f.motor; };
   switch (f.kind) {
     case FK::thrust_termination:
@@ -136,7 +151,7 @@ double VehicleEvents::g(int i, double t, const VehicleState& x) const {
       return limit - air(t, x).q_alpha;
     }
     case insertion: {
-      if (!std::isfinite(model_->cutoff_perigee_altitude) || !last_stage_burning()) return -1.0;
+      if (!std::isfinite(model_->cutoff_perigee_altitude) || model_->upfg.enabled || !last_stage_burning()) return -1.0;
       const dynamics::Environment& env = system_->environment();
       return mission::perigee_radius(x.segment<3>(dynamics::idx::position), x.segment<3>(dynamics::idx::velocity),
                                      gravity::gm(env.gravity)) -
@@ -257,6 +272,10 @@ propagation::EventAction VehicleEvents::action(int i, double t, VehicleState& x)
           cut_off(k, t, x);
         } else if (s.kind == jettison_kind) {
           jettison(k, t, x);
+        } else if (s.kind == guidance_kind) {
+          if (!guidance_step(t, x)) return EventAction::stop;
+        } else if (s.kind == guided_cutoff_kind) {
+          guided_cutoff(t, x);
         } else if (s.kind == failure_kind) {
           apply_failure(t, x);
           if (mode_->broken_up) {

@@ -43,6 +43,9 @@ class VehicleEvents {
   bool broken_up() const { return mode_->broken_up; }
   bool in_orbit() const { return in_orbit_; }
   bool terminated() const { return terminated_; }  ///< broken up by the flight termination system
+  /// Why the closed-loop guidance ended the flight ("" if it did not): e.g. "guidance did not
+  /// converge at t = 116.0 s".
+  const std::string& guidance_failure() const { return guidance_failure_; }
   const std::vector<Separation>& separations() const { return separations_; }
   const std::vector<TimelineEntry>& timeline() const { return timeline_; }
 
@@ -51,9 +54,18 @@ class VehicleEvents {
 
  private:
   enum Fixed { impact, apogee, altitude_up, altitude_down, mach_up, mach_down, load, schedule, fts, insertion, kFixed };
+  enum ScheduledKind {
+    corner = 0,  ///< a thrust-curve knot (a restart only)
+    ignition = 1,
+    cutoff = 2,
+    jettison_kind = 3,
+    failure_kind = 4,  ///< the failure's onset
+    guidance_kind = 5,  ///< a guidance cycle
+    guided_cutoff_kind = 6,
+  };
   struct Scheduled {
     double t;
-    int kind;  // 0 corner (restart only), 1 ignition, 2 cutoff, 3 jettison, 4 failure onset
+    int kind;  // ScheduledKind
     int index;
   };
   void schedule_at(double t, int kind, int index);
@@ -66,6 +78,15 @@ class VehicleEvents {
   }
   mission::EventAirCache air_;
   void apply_failure(double t, VehicleState& x);
+  // Closed-loop guidance (vehicle_guidance.cpp): a cycle (false: the guidance failed, stop),
+  // the remaining burns as it models them, the cutoff it commands.
+  bool guidance_step(double t, VehicleState& x);
+  guidance::Stages guidance_stages(double t, const VehicleState& x) const;
+  void guided_cutoff(double t, VehicleState& x);
+  std::array<double, kMaxElements> element_dry_mass_{};  ///< kg, tanks empty (the guidance's staging)
+  std::string guidance_failure_;
+  bool failed_ = false;  ///< a failure mode has set in
+  bool over_capacity_noted_ = false;
   bool separates(std::size_t element) const;
 
   const VehicleSystem* system_;

@@ -72,6 +72,10 @@ VehicleRunResult fly_vehicle(std::shared_ptr<const dynamics::Environment> env,
   const auto o = propagation::propagate(system, events, rec, x0, 0.0, settings.max_time, settings.integrator);
   out.status = o.status;
   out.reason = o.reason;
+  if (!events.guidance_failure().empty()) {
+    out.status = propagation::Status::guidance_failure;
+    out.reason = events.guidance_failure();
+  }
   out.steps = o.steps;
   out.rhs_evaluations = o.rhs_evaluations;
   out.impacted = events.impacted();

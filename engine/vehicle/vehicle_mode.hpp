@@ -20,6 +20,9 @@ struct VehicleMode {
   bool hardover = false;       ///< the actuator runs to its limit at hardover_azimuth
   double hardover_azimuth = 0.0;
   bool broken_up = false;
+  bool guided = false;                 ///< the closed-loop guidance steers (after its first cycle)
+  guidance::Memory guidance_memory;    ///< what its cycles carry from one to the next
+  guidance::Steering steering;         ///< the command of the last cycle, held until the next
 };
 
 /// The mode at liftoff: everything attached, motors ignited at t = 0 burning.

@@ -10,6 +10,7 @@
 #include "aero/normal_force.hpp"
 #include "control/tvc.hpp"
 #include "dynamics/ballistic_body.hpp"
+#include "guidance/upfg.hpp"
 #include "mass/assembly.hpp"
 #include "propulsion/motor.hpp"
 #include "vehicle/failure.hpp"
@@ -50,6 +51,24 @@ struct Element {
   double debris_reference_area = 1.0;   ///< m^2
 };
 
+/// Closed-loop ascent guidance (UPFG, guidance/upfg.hpp) from `start` to cutoff on the target:
+/// a sampled controller whose cycles are events of the integration; the attitude loop and TVC
+/// follow its thrust direction, held between cycles as the linear-tangent law of the last one.
+struct PoweredGuidance {
+  bool enabled = false;
+  double start = kNever;         ///< s after liftoff: the first cycle (converged at once)
+  double cycle = 1.0;            ///< s: the major cycle
+  double perigee_altitude = 0;   ///< m above the equatorial radius: insertion at perigee
+  double apogee_altitude = 0;    ///< m
+  double inclination = 0;        ///< rad: the plane through the pad at liftoff
+  bool ascending = true;         ///< crossing the pad's latitude northward
+  double freeze_tgo = 4.0;       ///< s: the terminal phase (guidance::Target::freeze_tgo)
+  double shutdown_impulse = 0;   ///< N s the engine still gives after the cutoff command
+  double convergence = 0.01;     ///< relative t_go change that counts as converged
+  int max_start_iterations = 20; ///< cycles allowed to converge at activation
+  guidance::Target target;       ///< radius, speed, angle and plane: built by prepare_launch
+};
+
 struct VehicleModel {
   std::string name;
   mass::Assembly stack;
@@ -57,6 +76,7 @@ struct VehicleModel {
   std::vector<Element> elements;
   std::vector<AeroBody> aero_bodies;
   control::AttitudeProgramme guidance;
+  PoweredGuidance upfg;  ///< closed-loop guidance after the programme, if enabled
   control::TvcGains gains;
   double actuator_time_constant = 0.05;  ///< s
   double max_gimbal = 0.0;               ///< rad, limit of the shared TVC actuator

@@ -93,10 +93,12 @@ void VehicleSystem::evaluate(const VehicleState& x, double t, VehicleState& dxdt
 
   // TVC: PD law on the attitude error, gimbal command, rate-limited actuator.
   Eigen::Vector2d command = Eigen::Vector2d::Zero();
-  if (mode.control_active && model.guidance.mode != control::AttitudeProgramme::Mode::none) {
+  if (mode.control_active && (mode.guided || model.guidance.mode != control::AttitudeProgramme::Mode::none)) {
     const Eigen::Matrix3d c_bv = fc.c_bi * env_->c_vi.transpose();
     const Eigen::Vector3d v_air_v = env_->c_vi * fc.v_air_i;
-    const Eigen::Matrix3d c_cv = control::commanded_dcm(model.guidance, t, v_air_v, fc.airspeed);
+    // Closed loop: the thrust direction of the guidance's last cycle (held linear-tangent law).
+    const Eigen::Matrix3d c_cv = mode.guided ? control::dcm_along(env_->c_vi * mode.steering.direction(t))
+                                             : control::commanded_dcm(model.guidance, t, v_air_v, fc.airspeed);
     const Eigen::Vector3d e = control::attitude_error(c_bv, c_cv);
     const Eigen::Vector3d wanted = ms.inertia * control::wanted_angular_acceleration(model.gains, e, w);
     command = control::gimbal_command(wanted, effectiveness, model.max_gimbal);

@@ -29,6 +29,21 @@ check "gravity file degree too high" "! echo '7e6,0,0' | $fp gravity --model $sr
 check "launch: thesis Delta II timeline" "$fp simulate $src/configs/delta2-thesis.yaml --out $tmp/d2.h5 > $tmp/d2.txt && grep -q 'jettison strap_on_1 .*t =    64.00' $tmp/d2.txt && grep -q 'ignition third_stage .*t =   700.00' $tmp/d2.txt && grep -q 'impact strap_on_4' $tmp/d2.txt"
 check "launch HDF5 has mass properties, thrust, gimbal, debris" "h5ls -r $tmp/d2.h5 | grep -q '/vehicle/inertia' && h5ls -r $tmp/d2.h5 | grep -q '/vehicle/gimbal' && h5ls -r $tmp/d2.h5 | grep -q '/debris/first_stage/latitude' && h5ls -r $tmp/d2.h5 | grep -q '/timeline/name'"
 check "launch validate" "$fp validate $src/configs/delta2-ascent.yaml | grep -q 'ok (launch'"
+# Closed-loop guidance (UPFG from 116 s): the 6-DOF Delta II reaches its 185 km circular target at
+# 28.6 deg within 0.5 km and 0.02 deg, MECO by depletion at 263.3 s, cutoff by the guidance.
+guided_orbit() {
+  $fp simulate $src/configs/delta2-guided.yaml > $tmp/g.txt || return 1
+  grep -q 'guidance on .*t =   116.00' $tmp/g.txt && grep -q 'burnout first_stage .*t =   263.30' $tmp/g.txt &&
+    grep -q 'guidance cutoff' $tmp/g.txt || return 1
+  /usr/bin/python3 - $tmp/g.txt <<'PY'
+import re, sys
+p, a, i = map(float, re.search(r"perigee (\S+) km, apogee (\S+) km, inclination (\S+) deg", open(sys.argv[1]).read()).groups())
+print("guided insertion: %.2f x %.2f km at %.3f deg" % (p, a, i))
+assert abs(p - 185) < 0.5 and abs(a - 185) < 0.5 and abs(i - 28.6) < 0.02
+PY
+}
+check "guided ascent reaches its target orbit" guided_orbit
+check "a target plane that cannot pass over the pad is refused before flight" "! $fp simulate $src/configs/delta2-guided.yaml --set vehicle.guidance.upfg.target.inclination_deg=10 2> $tmp/err.txt && grep -q 'vehicle.guidance.upfg.target: an orbit of inclination 10' $tmp/err.txt"
 # Campaign: kill -9 in the middle, --resume, and compare with an uninterrupted campaign.
 camp=$src/configs/campaign-delta2-failures.yaml
 check "campaign runs" "$fp run $camp --out $tmp/full.h5 --runs 48 --threads 2 --quiet > /dev/null"

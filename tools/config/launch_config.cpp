@@ -47,6 +47,26 @@ void read_pad(MapReader m, vehicle::LaunchSpec& spec) {
   m.finish();
 }
 
+/// vehicle.guidance.upfg: closed-loop guidance from `start` to insertion at the target's perigee.
+void read_upfg(MapReader& m, vehicle::VehicleModel& v) {
+  vehicle::PoweredGuidance& g = v.upfg;
+  g.enabled = true;
+  g.start = m.number("start", Range::positive());
+  g.cycle = m.number_or("cycle", 1.0, Range{0.05, 10.0});
+  g.freeze_tgo = m.number_or("freeze_tgo", 4.0, Range{0.0, 60.0});
+  g.shutdown_impulse = m.number_or("shutdown_impulse", 0.0, Range{0.0, 1e9});
+  MapReader t = m.map("target");
+  g.perigee_altitude = t.number("perigee_km", Range{50.0, 1e6}) * 1e3;
+  g.apogee_altitude = t.number_or("apogee_km", g.perigee_altitude / 1e3, Range{50.0, 1e7}) * 1e3;
+  if (g.apogee_altitude < g.perigee_altitude) t.fail("apogee_km", "the apogee must not be below the perigee");
+  g.inclination = t.number("inclination_deg", Range::closed(0.0, 180.0)) * kDeg;
+  g.ascending = t.choice("pass", {"ascending", "descending"}, "ascending") == "ascending";
+  t.finish();
+  if (std::isfinite(v.cutoff_perigee_altitude))
+    m.fail("start", "closed-loop guidance cuts the burn off itself: remove guidance.cutoff_perigee_altitude");
+  m.finish();
+}
+
 void read_guidance(std::optional<MapReader> om, vehicle::VehicleModel& v) {
   if (!om) return;
   MapReader& m = *om;
@@ -70,6 +90,7 @@ void read_guidance(std::optional<MapReader> om, vehicle::VehicleModel& v) {
     }
     if (m.has("cutoff_perigee_altitude"))
       v.cutoff_perigee_altitude = m.number("cutoff_perigee_altitude", Range::positive());
+    if (auto u = m.optional_map("upfg")) read_upfg(*u, v);
     v.gains.natural_frequency = m.number_or("natural_frequency", 1.0, Range{0.0, 50.0, true, false});
     v.gains.damping = m.number_or("damping", 0.7, Range{0.0, 5.0, true, false});
   }

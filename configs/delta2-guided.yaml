@@ -1,0 +1,115 @@
+# The Delta II of delta2-ascent.yaml under closed-loop guidance: vertical rise, pitch kick,
+# zero-angle-of-attack gravity turn through max-q under TVC (the same programme to 116 s), then
+# Unified Powered Flight Guidance (engine/guidance/upfg.hpp) from 116 s, during the first-stage
+# burn as community Delta II models engage it (115-150 s, DESIGN.md sect. 8): it steers the
+# rest of the first stage, through MECO (depletion, 263.3 s), staging and the coast, and the
+# second stage to its own cutoff on the target: Dawn's parking orbit, 185 km circular at
+# 28.6 deg (Delta launch log), in the plane through SLC-17B at liftoff. Everything else
+# (vehicle, pad, environment) is delta2-ascent.yaml's.
+name: delta2-guided
+epoch: "2004-06-15T16:40:30Z"
+environment:
+  earth: wgs84
+  rotation: true
+  gravity: {model: zonal, degree: 6}
+  atmosphere: {model: us76}
+launch:
+  # The pad of Dawn (Delta II 7925H, 2007-09-27), Cape Canaveral SLC-17B (28.4458 N, 80.5657 W).
+  # Dawn's parking orbit: 185 x 186 km at 28.6 deg (Delta launch log, kevinforsyth.net/delta);
+  # yaw 85 deg in the launch frame (frozen in inertial space at liftoff) gives that plane: an
+  # osculating inclination of 28.58 deg at insertion (footprint simulate).
+  site: slc_17b
+  attitude_deg: {yaw: 85, pitch: 90, bank: 0}
+  orbit_perigee_altitude: 100000   # m: a final burnout above this perigee is an orbit (it decays later, not on this range)
+vehicle:
+  name: Delta II 742x (ascent)
+  cp_method: barrowman
+  guidance:
+    mode: gravity_turn
+    # Tuned with footprint simulate: Nelder-Mead over the kick pitch, turn_end and four pitch
+    # nodes (first-stage vacuum and second-stage segments sampled every 40 s from linear-tangent
+    # laws, tan(pitch) linear in time), maximising the osculating perigee subject to
+    # total_alpha < 3 deg whenever q > 2 kPa. Tuned for natural_frequency 2.0 / damping 0.7:
+    # the kick response (and so the orbit) depends on them, re-tune if they change.
+    # Launch frame (frozen at liftoff): 3-2-1 pitch 90 = vertical, yaw 85 = the launch azimuth.
+    programme:                 # [time s, pitch deg, yaw deg] in the launch frame
+      - [0, 90, 85]            # vertical rise
+      - [3, 90, 85]
+      - [10, 79.6, 85]         # pitch kick, done while q < ~3 kPa
+      - [12, 79.6, 85]         # turn_start: zero-alpha gravity turn through max-q (~62 kPa, ~52 s)
+      - [116, 17.8, 85]        # turn_end (q ~2 kPa); the guidance steers from here
+    turn_start: 12
+    turn_end: 116
+    upfg:                      # closed loop from turn_end to insertion
+      start: 116               # s
+      cycle: 1.0               # s, the major cycle (the Shuttle's PEG: 1.92 s)
+      freeze_tgo: 4            # s: steering held in the last seconds
+      shutdown_impulse: 0      # N s after the cutoff command (not modelled for the AJ10 here)
+      target: {perigee_km: 185, apogee_km: 185, inclination_deg: 28.6, pass: ascending}
+    natural_frequency: 2.0
+    damping: 0.7
+  tvc: {max_angle_deg: 6, max_rate_dps: 10, time_constant: 0.1}
+  # Illustrative limits (not published Delta II values): the structure fails at about three
+  # times the nominal's largest q-alpha (~45 kPa deg at max q); the flight termination system
+  # destroys a vehicle turning faster than 25 deg/s (the nominal stays below 3 deg/s).
+  structure: {q_alpha_limit_kpa_deg: 150}
+  fts: {max_rate_dps: 25}
+  elements:
+    - name: fairing
+      parts:
+        - nose: {station: 0, length: 8.5, base_radius: 1.45, mass: 840}
+      jettison: {time: 282}
+      debris: {drag_coefficient: 1.2, reference_area: 12.0}
+    - name: payload
+      parts:
+        - lumped: {station: 5.5, mass: 1500, inertia: {xx: 400, yy: 1500, zz: 1500}}
+        - lumped: {station: 7.5, mass: 2146, inertia: {xx: 300, yy: 600, zz: 600}}   # inert third stage
+      aero:
+        nose_shape: tangent_ogive
+        nose_length: 4.9
+        nose_diameter: 2.9
+        sections: [[3.6, 2.9], [1.0, 2.44], [31.0, 2.44]]
+    - name: second_stage
+      station: 8.5
+      parts:
+        - shell: {station: 0, length: 6.0, outer_radius: 1.22, thickness: 0.004, mass: 950}
+        - liquid: {station: 0.5, length: 4.5, radius: 1.2}
+      # 440 s of propellant; the guidance cuts the burn off on the target (~433 s nominal), the
+      # rest is the reserve that dispersed flights draw on.
+      motor: {thrust: 43657, burn_time: 440, isp: 319, exit_area: 0.0, nozzle_station: 6.0,
+              ignition_time: 277, gimballed: true}
+    - name: first_stage
+      station: 14.5
+      parts:
+        - shell: {station: 0, length: 26.0, outer_radius: 1.22, thickness: 0.006, mass: 5700}
+        - liquid: {station: 1.0, length: 23.0, radius: 1.21}
+      motor: {thrust: 1054000, burn_time: 263.3, isp: 302, exit_area: 1.62, nozzle_station: 26.0,
+              gimballed: true}
+      jettison: {after_burnout: 8}
+      debris: {drag_coefficient: 0.8, reference_area: 60.0}
+    - name: strap_on
+      count: 4
+      radius: 1.73
+      first_angle_deg: 45
+      station: 29.5
+      strap_on:
+        nose_length: 1.0
+        nose_mass: 100
+        case_length: 10.0
+        case_outer_radius: 0.51
+        case_thickness: 0.01
+        case_mass: 1100
+        grain_offset: 0.2
+        grain_length: 9.6
+        grain_inner_radius: 0.15
+      motor: {thrust: 499000, burn_time: 63, isp: 274, exit_area: 0.52, nozzle_station: 11.0}
+      jettison: {after_burnout: 1}
+      aero:
+        nose_shape: cone
+        nose_length: 1.0
+        nose_diameter: 1.02
+        sections: [[10.0, 1.02]]
+      debris: {drag_coefficient: 0.8, reference_area: 5.0}
+integrator: {method: dopri5, abs_tol: 1.0e-6, rel_tol: 1.0e-9, max_step: 5}
+output: {sample_interval: 1.0}
+max_time: 1500

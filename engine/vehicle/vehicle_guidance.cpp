@@ -1,0 +1,147 @@
+// The closed-loop guidance as events of the vehicle's flight (vehicle_events.hpp): each cycle
+// models the remaining burns from the vehicle's state, model and schedule, runs UPFG, and holds
+// its steering in the flight mode until the next cycle; the last cycle schedules the cutoff.
+#include <cmath>
+#include <cstdio>
+#include <span>
+
+#include "gravity/model.hpp"
+#include "vehicle/vehicle_events.hpp"
+
+namespace fp::vehicle {
+namespace {
+
+std::string at_time(const char* what, double t) {
+  char b[160];
+  std::snprintf(b, sizeof b, "%s at t = %.1f s", what, t);
+  return b;
+}
+}  // namespace
+
+guidance::Stages VehicleEvents::guidance_stages(double t, const VehicleState& x) const {
+  const VehicleModel& m = *model_;
+  guidance::Stages st;
+  const auto tanks = propellant_states(m, *mode_, x, t);
+  double mass = mode_->stack.evaluate(std::span<const mass::PropellantState>(tanks.data(), mode_->stack.tank_count())).mass;
+  // The burn now: the burning motors together, until the first of them stops.
+  double thrust = 0, flow = 0, end = kNever;
+  for (std::size_t k = 0; k < m.motors.size(); ++k) {
+    if (!mode_->burning[k]) continue;
+    const Motor& mo = m.motors[k];
+    const double f = mo.spec.vacuum_thrust(t - mode_->ignited_at[k]) * mode_->throttle[k];
+    const double q = f / (mo.spec.isp_vacuum * propulsion::kG0);
+    thrust += f;
+    flow += q;
+    if (q > 0) end = std::min(end, t + x[kPropellant + mo.tank] / q);
+    end = std::min({end, mo.cutoff_time, mode_->ignited_at[k] + mo.spec.vacuum_thrust.end_time()});
+  }
+  double now = t;
+  if (thrust > 0 && flow > 0) {
+    guidance::Stage s;
+    s.thrust = thrust;
+    s.exhaust_velocity = thrust / flow;
+    s.mass = mass;
+    s.burn_time = std::max(0.0, end - t);
+    st.add(s);
+    mass -= flow * s.burn_time;
+    now = end;
+  }
+  // The burns still to come, with the coasts before them and the masses jettisoned on the way:
+  // the elements dropped after the current motors' burnout and those scheduled before each ignition.
+  std::array<bool, kMaxElements> dropped{};
+  auto drop = [&](std::size_t e) {
+    if (!dropped[e] && mode_->attached[e]) mass -= element_dry_mass_[e], dropped[e] = true;
+  };
+  for (std::size_t s = next_; s < schedule_.size() && st.count < guidance::kMaxStages - 1; ++s) {
+    const Scheduled& sc = schedule_[s];
+    if (sc.kind != ignition) continue;
+    for (std::size_t e = 0; e < m.elements.size(); ++e) {
+      const int after = m.elements[e].jettison_after_motor;
+      if (after >= 0 && mode_->burning[static_cast<std::size_t>(after)] && now + m.elements[e].jettison_delay <= sc.t) drop(e);
+    }
+    for (std::size_t j = next_; j < schedule_.size() && schedule_[j].t <= sc.t; ++j)
+      if (schedule_[j].kind == jettison_kind) drop(static_cast<std::size_t>(schedule_[j].index));
+    if (sc.t > now + 1e-6) {
+      guidance::Stage coast;
+      coast.mode = guidance::Stage::Mode::coast;
+      coast.burn_time = sc.t - now;
+      st.add(coast);
+    }
+    const Motor& mo = m.motors[static_cast<std::size_t>(sc.index)];
+    guidance::Stage b;
+    b.thrust = mo.spec.vacuum_thrust(0.0);
+    b.exhaust_velocity = mo.spec.isp_vacuum * propulsion::kG0;
+    b.mass = mass;
+    b.burn_time = std::min({mo.propellant_mass * b.exhaust_velocity / b.thrust, mo.cutoff_time - sc.t,
+                            mo.spec.vacuum_thrust.end_time()});
+    st.add(b);
+    mass -= b.thrust / b.exhaust_velocity * b.burn_time;
+    now = sc.t + b.burn_time;
+  }
+  return st;
+}
+
+bool VehicleEvents::guidance_step(double t, VehicleState& x) {
+  const PoweredGuidance& g = model_->upfg;
+  const dynamics::Environment& env = system_->environment();
+  const double mu = gravity::gm(env.gravity);
+  const Eigen::Vector3d r = x.segment<3>(dynamics::idx::position), v = x.segment<3>(dynamics::idx::velocity);
+  const guidance::Stages stages = guidance_stages(t, x);
+  if (stages.count == 0) return true;  // nothing left to burn: the last command stays
+  const bool first = !mode_->guidance_memory.started;
+  guidance::Steering s;
+  int iterations = 0;
+  if (first) {
+    s = guidance::converge(stages, g.target, t, r, v, mu, mode_->guidance_memory, g.convergence, g.max_start_iterations,
+                           iterations);
+    timeline_.push_back({"guidance on", t, x});
+  } else {
+    s = guidance::cycle(stages, g.target, t, r, v, mu, mode_->guidance_memory);
+  }
+  if (!s.valid || (first && iterations > g.max_start_iterations)) {
+    const std::string why = at_time(s.valid ? "guidance did not converge" : "guidance found no solution", t);
+    if (failed_) {  // a vehicle already failing flies on with its last command
+      timeline_.push_back({why + ": command held", t, x});
+      return true;
+    }
+    guidance_failure_ = why;
+    timeline_.push_back({why, t, x});
+    return false;
+  }
+  if (stages.count == 1 && s.over_capacity && !over_capacity_noted_) {  // the last burn cannot reach the target
+    timeline_.push_back({"guidance: the target needs more than the last stage can give", t, x});
+    over_capacity_noted_ = true;
+  }
+  mode_->steering = s;
+  mode_->guided = true;
+  const bool last_burn = stages.count == 1 || s.stages_used == 1;
+  if (last_burn && s.tgo < g.cycle) {
+    // Cut off so that the tail-off impulse ends the burn on the target.
+    const double lead = stages.stage[0].thrust > 0 ? g.shutdown_impulse / stages.stage[0].thrust : 0.0;
+    schedule_at(t + std::max(0.0, s.tgo - lead), guided_cutoff_kind, 0);
+  } else {
+    schedule_at(t + g.cycle, guidance_kind, 0);
+  }
+  return true;
+}
+
+void VehicleEvents::guided_cutoff(double t, VehicleState& x) {
+  timeline_.push_back({"guidance cutoff", t, x});
+  const PoweredGuidance& g = model_->upfg;
+  if (g.shutdown_impulse > 0) {
+    const auto tanks = propellant_states(*model_, *mode_, x, t);
+    const double mass =
+        mode_->stack.evaluate(std::span<const mass::PropellantState>(tanks.data(), mode_->stack.tank_count())).mass;
+    const Eigen::Matrix3d cbi = frames::dcm_from_quaternion(x.segment<4>(dynamics::idx::quaternion)) *
+                                system_->environment().c_vi;  // C_BV C_VI
+    x.segment<3>(dynamics::idx::velocity) += cbi.transpose().col(0) * (g.shutdown_impulse / mass);  // along body X
+  }
+  for (std::size_t k = 0; k < model_->motors.size(); ++k) cut_off(k, t, x);
+  // The vehicle is on its target: no later burn.
+  schedule_.erase(std::remove_if(schedule_.begin() + static_cast<long>(next_), schedule_.end(),
+                                 [](const Scheduled& s) { return s.kind == ignition || s.kind == guidance_kind; }),
+                  schedule_.end());
+  pending_ignitions_ = 0;
+}
+
+}  // namespace fp::vehicle
