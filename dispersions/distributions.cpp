@@ -39,18 +39,16 @@ Uniform::Uniform(double lower, double upper) : lower_(lower), upper_(upper) {
   if (lower > upper) fail("uniform", "lower bound " + num(lower) + " > upper bound " + num(upper));
 }
 
-double Uniform::sample(Stream& stream) const {
-  return lower_ + (upper_ - lower_) * stream.uniform01();
-}
+double Uniform::sample(Stream& stream) const { return quantile(stream.uniform01()); }
+double Uniform::quantile(double u) const { return lower_ + (upper_ - lower_) * u; }
 
 Normal::Normal(double mean, double sigma) : mean_(mean), sigma_(sigma) {
   require_finite("normal", "mean", mean);
   require_sigma("normal", sigma);
 }
 
-double Normal::sample(Stream& stream) const {
-  return mean_ + sigma_ * normal_quantile(stream.uniform_open01());
-}
+double Normal::sample(Stream& stream) const { return quantile(stream.uniform_open01()); }
+double Normal::quantile(double u) const { return mean_ + sigma_ * normal_quantile(u); }
 
 TruncatedNormal::TruncatedNormal(double mean, double sigma, double lower, double upper)
     : mean_(mean), sigma_(sigma), lower_(lower), upper_(upper) {
@@ -83,8 +81,8 @@ TruncatedNormal::TruncatedNormal(double mean, double sigma, double lower, double
   }
 }
 
-double TruncatedNormal::sample(Stream& stream) const {
-  const double u = stream.uniform_open01();
+double TruncatedNormal::sample(Stream& stream) const { return quantile(stream.uniform_open01()); }
+double TruncatedNormal::quantile(double u) const {
   if (sigma_ == 0.0) return mean_;
   const double p = p_lo_ + u * (p_hi_ - p_lo_);
   const double z = p <= 0.5 ? normal_quantile(p)
@@ -106,8 +104,8 @@ Triangular::Triangular(double lower, double mode, double upper)
   }
 }
 
-double Triangular::sample(Stream& stream) const {
-  const double u = stream.uniform01();
+double Triangular::sample(Stream& stream) const { return quantile(stream.uniform01()); }
+double Triangular::quantile(double u) const {
   const double width = upper_ - lower_;
   if (width == 0.0) return lower_;
   const double split = (mode_ - lower_) / width;
@@ -140,12 +138,21 @@ Lognormal Lognormal::from_mean_sd(double mean, double sd) {
   return Lognormal(std::log(mean) - 0.5 * s2, std::sqrt(s2));
 }
 
-double Lognormal::sample(Stream& stream) const {
-  return std::exp(mu_ + sigma_ * normal_quantile(stream.uniform_open01()));
-}
+double Lognormal::sample(Stream& stream) const { return quantile(stream.uniform_open01()); }
+double Lognormal::quantile(double u) const { return std::exp(mu_ + sigma_ * normal_quantile(u)); }
 
 double sample(const Distribution& distribution, Stream& stream) {
   return std::visit([&stream](const auto& d) { return d.sample(stream); }, distribution);
+}
+
+double quantile(const Distribution& distribution, double u) {
+  return std::visit([u](const auto& d) { return d.quantile(u); }, distribution);
+}
+
+double uniform_of(const Distribution& distribution, Stream& stream) {
+  // The word each sampler turns into its u (Uniform and Triangular take [0, 1), the others (0, 1)).
+  const bool closed = std::holds_alternative<Uniform>(distribution) || std::holds_alternative<Triangular>(distribution);
+  return closed ? stream.uniform01() : stream.uniform_open01();
 }
 
 }  // namespace fp::dispersions

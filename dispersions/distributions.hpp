@@ -24,6 +24,7 @@ class Uniform {
 public:
   Uniform(double lower, double upper);
   double sample(Stream& stream) const;
+  double quantile(double u) const;  ///< the inverse CDF at u
   double lower() const { return lower_; }
   double upper() const { return upper_; }
   bool operator==(const Uniform&) const = default;
@@ -38,6 +39,7 @@ class Normal {
 public:
   Normal(double mean, double sigma);
   double sample(Stream& stream) const;
+  double quantile(double u) const;  ///< the inverse CDF at u
   double mean() const { return mean_; }
   double sigma() const { return sigma_; }
   bool operator==(const Normal&) const = default;
@@ -58,6 +60,7 @@ class TruncatedNormal {
 public:
   TruncatedNormal(double mean, double sigma, double lower, double upper);
   double sample(Stream& stream) const;
+  double quantile(double u) const;  ///< the inverse CDF at u
   double mean() const { return mean_; }  ///< of the parent normal, not of the truncated law
   double sigma() const { return sigma_; }
   double lower() const { return lower_; }
@@ -78,6 +81,7 @@ class Triangular {
 public:
   Triangular(double lower, double mode, double upper);
   double sample(Stream& stream) const;
+  double quantile(double u) const;  ///< the inverse CDF at u
   double lower() const { return lower_; }
   double mode() const { return mode_; }
   double upper() const { return upper_; }
@@ -99,6 +103,7 @@ public:
   /// sigma^2 = ln(1 + sd^2/mean^2), mu = ln(mean) - sigma^2/2.
   static Lognormal from_mean_sd(double mean, double sd);
   double sample(Stream& stream) const;
+  double quantile(double u) const;  ///< the inverse CDF at u
   double mu() const { return mu_; }
   double sigma() const { return sigma_; }
   bool operator==(const Lognormal&) const = default;
@@ -112,5 +117,10 @@ using Distribution = std::variant<Uniform, Normal, TruncatedNormal, Triangular, 
 
 /// One draw from `distribution` (exactly one word of `stream`).
 double sample(const Distribution& distribution, Stream& stream);
+/// The inverse CDF at u in (0, 1): sample() is quantile() of the stream's next word.
+double quantile(const Distribution& distribution, double u);
+/// The u that sample() would take from the stream (one word): quantile(d, uniform_of(d, s))
+/// equals sample(d, s) on an identical stream.
+double uniform_of(const Distribution& distribution, Stream& stream);
 
 }  // namespace fp::dispersions

@@ -12,6 +12,8 @@
 ///   int direction(int i) const;                      // -1 falling, +1 rising, 0 either
 ///   EventAction action(int i, double t, State& x);   // may edit x for a restart
 ///   void initialize(double t0, const State& x0);      // optional, called once at the start
+///   double next_time() const;                         // optional: the next event known in
+///                                                     // advance (a schedule); steps end on it
 /// Observer concept:
 ///   void on_step(const Interp& dense, double t0, double t1);  // dense.state_at(t, out)
 ///   void on_event(int i, double t, const State& x);
@@ -101,6 +103,13 @@ Outcome<State> propagate_with(Driver& drv, const Sys& sys, Events& events, Obser
         return fail(Status::step_limit,
                     "no end after " + std::to_string(out.steps) + " steps (integrator.max_steps)",
                     t_last, xa);
+      // A step that would pass an event known in advance ends just past it instead (so the
+      // crossing is seen despite rounding): no work past it is thrown away at the restart (the
+      // guidance cycles, ignitions, jettisons).
+      if constexpr (requires { events.next_time(); }) {
+        const double tn = events.next_time(), reach = tn - t_last + 0.5 * s.event_time_tolerance;
+        if (tn > t_last && tn < t_end && reach < drv.dt()) drv.initialize(csys, xa, t_last, reach);
+      }
       try {
         drv.step(csys);
       } catch (const StepCollapse& e) {

@@ -36,6 +36,8 @@ class VehicleEvents {
   int count() const { return kFixed + static_cast<int>(model_->motors.size()); }
   int direction(int i) const;
   double g(int i, double t, const VehicleState& x) const;
+  /// The time of the next scheduled event (the stepping loop ends a step on it).
+  double next_time() const { return next_ < schedule_.size() ? schedule_[next_].t : kNever; }
   propagation::EventAction action(int i, double t, VehicleState& x);
   void initialize(double t, const VehicleState& x);
 

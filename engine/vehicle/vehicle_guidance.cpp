@@ -112,7 +112,17 @@ bool VehicleEvents::guidance_step(double t, VehicleState& x) {
     timeline_.push_back({"guidance: the target needs more than the last stage can give", t, x});
     over_capacity_noted_ = true;
   }
+  // The first command blends from the attitude the vehicle holds; later ones from the last law.
+  if (first) {
+    mode_->previous_steering = guidance::Steering{};
+    mode_->previous_steering.lambda = frames::dcm_from_quaternion(x.segment<4>(dynamics::idx::quaternion)).row(0).transpose();
+    mode_->previous_steering.lambda = system_->environment().c_vi.transpose() * mode_->previous_steering.lambda;
+  } else {
+    mode_->previous_steering = mode_->steering;
+  }
   mode_->steering = s;
+  mode_->blend_start = t;
+  mode_->blend_time = g.cycle;
   mode_->guided = true;
   const bool last_burn = stages.count == 1 || s.stages_used == 1;
   if (last_burn && s.tgo < g.cycle) {

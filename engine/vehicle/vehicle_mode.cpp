@@ -21,4 +21,11 @@ VehicleMode initial_mode(const VehicleModel& model) {
   return m;
 }
 
+Eigen::Vector3d guided_direction(const VehicleMode& mode, double t) {
+  const Eigen::Vector3d now = mode.steering.direction(t);
+  const double w = mode.blend_time > 0 ? (t - mode.blend_start) / mode.blend_time : 1.0;
+  if (w >= 1.0) return now;
+  return ((1.0 - w) * mode.previous_steering.direction(t) + w * now).normalized();
+}
+
 }  // namespace fp::vehicle

@@ -23,7 +23,14 @@ struct VehicleMode {
   bool guided = false;                 ///< the closed-loop guidance steers (after its first cycle)
   guidance::Memory guidance_memory;    ///< what its cycles carry from one to the next
   guidance::Steering steering;         ///< the command of the last cycle, held until the next
+  guidance::Steering previous_steering;  ///< the one before: the command blends from it
+  double blend_start = 0, blend_time = 0;  ///< s: over one major cycle after each update
 };
+
+/// The guidance's thrust direction at t (inertial): the last cycle's law, blended linearly from
+/// the previous cycle's over blend_time after the update so the attitude command has no step
+/// (a step would kick the attitude loop and the actuator at every cycle).
+Eigen::Vector3d guided_direction(const VehicleMode& mode, double t);
 
 /// The mode at liftoff: everything attached, motors ignited at t = 0 burning.
 VehicleMode initial_mode(const VehicleModel& model);

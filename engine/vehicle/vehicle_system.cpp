@@ -97,7 +97,7 @@ void VehicleSystem::evaluate(const VehicleState& x, double t, VehicleState& dxdt
     const Eigen::Matrix3d c_bv = fc.c_bi * env_->c_vi.transpose();
     const Eigen::Vector3d v_air_v = env_->c_vi * fc.v_air_i;
     // Closed loop: the thrust direction of the guidance's last cycle (held linear-tangent law).
-    const Eigen::Matrix3d c_cv = mode.guided ? control::dcm_along(env_->c_vi * mode.steering.direction(t))
+    const Eigen::Matrix3d c_cv = mode.guided ? control::dcm_along(env_->c_vi * guided_direction(mode, t))
                                              : control::commanded_dcm(model.guidance, t, v_air_v, fc.airspeed);
     const Eigen::Vector3d e = control::attitude_error(c_bv, c_cv);
     const Eigen::Vector3d wanted = ms.inertia * control::wanted_angular_acceleration(model.gains, e, w);
