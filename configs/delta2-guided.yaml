@@ -5,7 +5,7 @@
 # rest of the first stage, through MECO (depletion, 263.3 s), staging and the coast, and the
 # second stage to its own cutoff on the target: Dawn's parking orbit, 185 km circular at
 # 28.6 deg (Delta launch log), in the plane through SLC-17B at liftoff. Everything else
-# (vehicle, pad, environment) is delta2-ascent.yaml's.
+# (vehicle, pad, environment) is delta2-ascent.yaml's, plus a mean wind and the kick re-tuned for it.
 name: delta2-guided
 epoch: "2004-06-15T16:40:30Z"
 environment:
@@ -13,6 +13,19 @@ environment:
   rotation: true
   gravity: {model: zonal, degree: 6}
   atmosphere: {model: us76}
+  # A westerly wind in the shape of the Cape Canaveral annual mean (the jet stream near 12 km;
+  # cf. the Range Reference Atmosphere / NASA-HDBK-1001 profiles): illustrative magnitudes, m/s
+  # towards the east. Campaigns scale, turn and roughen it (campaign-delta2-failures.yaml).
+  wind:
+    - {altitude: 0, east: 3}
+    - {altitude: 3000, east: 6}
+    - {altitude: 6000, east: 11}
+    - {altitude: 9000, east: 16}
+    - {altitude: 12000, east: 20}
+    - {altitude: 15000, east: 15}
+    - {altitude: 20000, east: 6}
+    - {altitude: 25000, east: 3}
+    - {altitude: 30000, east: 5}
 launch:
   # The pad of Dawn (Delta II 7925H, 2007-09-27), Cape Canaveral SLC-17B (28.4458 N, 80.5657 W).
   # Dawn's parking orbit: 185 x 186 km at 28.6 deg (Delta launch log, kevinforsyth.net/delta);
@@ -35,14 +48,16 @@ vehicle:
     programme:                 # [time s, pitch deg, yaw deg] in the launch frame
       - [0, 90, 85]            # vertical rise
       - [3, 90, 85]
-      - [10, 79.6, 85]         # pitch kick, done while q < ~3 kPa
-      - [12, 79.6, 85]         # turn_start: zero-alpha gravity turn through max-q (~62 kPa, ~52 s)
+      - [10, 77.5, 85]         # pitch kick, done while q < ~3 kPa; 2 deg more than delta2-ascent's
+      - [12, 77.5, 85]         # for the mean tailwind below (it lofts a zero-alpha turn); turn_start
       - [116, 17.8, 85]        # turn_end (q ~2 kPa); the guidance steers from here
     turn_start: 12
+    turn_plane: launch         # zero alpha in pitch; crosswinds flown as sideslip, not followed
     turn_end: 116
     upfg:                      # closed loop from turn_end to insertion
       start: 116               # s
       cycle: 1.0               # s, the major cycle (the Shuttle's PEG: 1.92 s)
+      slew_rate_dps: 2         # the command turns to each new law (the first from the programme's) at most this fast
       freeze_tgo: 4            # s: steering held in the last seconds
       shutdown_impulse: 0      # N s after the cutoff command (not modelled for the AJ10 here)
       target: {perigee_km: 185, apogee_km: 185, inclination_deg: 28.6, pass: ascending}
@@ -62,7 +77,7 @@ vehicle:
       debris: {drag_coefficient: 1.2, reference_area: 12.0}
     - name: payload
       parts:
-        - lumped: {station: 5.5, mass: 1500, inertia: {xx: 400, yy: 1500, zz: 1500}}
+        - lumped: {station: 5.5, mass: 1218, inertia: {xx: 330, yy: 1200, zz: 1200}}   # Dawn, 1218 kg at launch
         - lumped: {station: 7.5, mass: 2146, inertia: {xx: 300, yy: 600, zz: 600}}   # inert third stage
       aero:
         nose_shape: tangent_ogive
@@ -74,8 +89,8 @@ vehicle:
       parts:
         - shell: {station: 0, length: 6.0, outer_radius: 1.22, thickness: 0.004, mass: 950}
         - liquid: {station: 0.5, length: 4.5, radius: 1.2}
-      # 440 s of propellant; the guidance cuts the burn off on the target (~433 s nominal), the
-      # rest is the reserve that dispersed flights draw on.
+      # 440 s of propellant; the guidance cuts the burn off on the target, the rest is the
+      # flight performance reserve that dispersed flights draw on.
       motor: {thrust: 43657, burn_time: 440, isp: 319, exit_area: 0.0, nozzle_station: 6.0,
               ignition_time: 277, gimballed: true}
     - name: first_stage

@@ -73,6 +73,16 @@ void draw_parameters(const FailureMode& m, dispersions::Stream& s, vehicle::Fail
       f.rate_impulse = dispersions::sample(m.rate_magnitude, s) * Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z);
       break;
     }
+    case K::navigation_error: {
+      auto isotropic = [&]() {
+        const double z = 2 * s.uniform01() - 1, phi = 2 * std::numbers::pi * s.uniform01();
+        const double r = std::sqrt(std::max(0.0, 1 - z * z));
+        return Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z);
+      };
+      f.navigation_position_bias = dispersions::sample(m.position_bias, s) * isotropic();
+      f.navigation_velocity_bias = dispersions::sample(m.velocity_bias, s) * isotropic();
+      break;
+    }
     case K::breakup:
       f.q_alpha_limit = m.q_alpha_limit;
       if (std::isfinite(m.q_alpha_limit)) f.time = std::numeric_limits<double>::infinity();

@@ -44,6 +44,10 @@ struct FailureMode {
   dispersions::Distribution rate_magnitude = dispersions::Uniform(0.05, 0.5);  ///< rad/s, tumble
   int element = -1;                     ///< separation failures
   double q_alpha_limit = std::numeric_limits<double>::infinity();  ///< Pa rad, breakup at a load
+  /// navigation_error: magnitudes of the position (m) and velocity (m/s) biases, each in an
+  /// isotropic random direction.
+  dispersions::Distribution position_bias = dispersions::Uniform(0.0, 2000.0);
+  dispersions::Distribution velocity_bias = dispersions::Uniform(0.0, 5.0);
 };
 
 struct FailureModel {

@@ -35,7 +35,9 @@ std::string journal_line(const RunRecord& r) {
   put(o, r.failure.hardover_azimuth);
   for (int i = 0; i < 3; ++i) put(o, r.failure.rate_impulse[i]);
   put(o, r.wall_time);
-  o << '\t' << r.steps << '\t' << r.rhs_evaluations << '\t' << r.dispersed.size();
+  o << '\t' << r.steps << '\t' << r.rhs_evaluations;
+  for (double v : r.orbit) put(o, v);
+  o << '\t' << r.dispersed.size();
   for (double v : r.dispersed) put(o, v);
   o << '\t' << r.impacts.size();
   for (const Impact& im : r.impacts) {
@@ -75,6 +77,7 @@ bool parse_journal_line(const std::string& line, RunRecord& r) {
     r.wall_time = num();
     r.steps = std::stoll(next());
     r.rhs_evaluations = std::stoll(next());
+    for (double& v : r.orbit) v = num();
     const std::size_t nd = std::stoull(next());
     if (nd > 10000) return false;
     for (std::size_t k = 0; k < nd; ++k) r.dispersed.push_back(num());

@@ -44,6 +44,22 @@ struct WindDispersion {
   double top = 20000;                ///< m: no noise above
 };
 
+/// Correlated draws (a Gaussian copula): each column of the group takes its word from its own
+/// stream as usual, turned into a normal score z = Phi^-1(u); the scores are mixed by the
+/// Cholesky factor L of the group's correlation matrix R (z' = L z) and each column is drawn by
+/// its own inverse CDF at Phi(z'). Every marginal keeps its distribution; the normal scores have
+/// correlation R (for normal marginals, the values themselves). The first column of a group is
+/// drawn exactly as without the group.
+struct CorrelationGroup {
+  std::vector<std::size_t> columns;  ///< indices into DispersionSet::columns()
+  std::vector<double> cholesky;      ///< lower triangle of L, n x n row-major
+};
+
+/// The group of `columns` with correlation matrix `matrix` (n x n). Throws std::invalid_argument
+/// if the matrix is not n x n, not symmetric, has a diagonal other than 1 or an entry outside
+/// [-1, 1], or is not positive definite (naming the leading minor that fails).
+CorrelationGroup correlation_group(std::vector<std::size_t> columns, const std::vector<std::vector<double>>& matrix);
+
 /// Values for numeric keys of the base mission -> the validated mission, or ConfigError-like
 /// std::exception for a value the mission does not accept. Provided by the config layer.
 using MissionRebuilder = std::function<vehicle::LaunchSpec(const std::vector<std::pair<std::string, double>>&)>;
@@ -52,6 +68,7 @@ struct DispersionSet {
   std::vector<KeyDispersion> keys;
   std::vector<ThrustDispersion> thrust;
   std::optional<WindDispersion> wind;
+  std::vector<CorrelationGroup> correlations;  ///< disjoint groups of columns
   MissionRebuilder rebuild;  ///< required if keys is not empty
 
   bool empty() const { return keys.empty() && thrust.empty() && !wind; }

@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cmath>
 
+#include "gravity/model.hpp"
 #include "mission/derived.hpp"
+#include "vehicle/vehicle_events.hpp"
 
 namespace fp::scenarios {
 namespace {
@@ -92,6 +94,12 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flig
               : r.terminated                             ? "terminated"
               : r.broken_up                              ? "breakup"
                                                          : "end";
+    if (r.in_orbit) {
+      const vehicle::Orbit o = vehicle::osculating_orbit(r.final_state.segment<3>(dynamics::idx::position),
+                                                         r.final_state.segment<3>(dynamics::idx::velocity),
+                                                         gravity::gm(env.gravity), env.earth.equatorial_radius());
+      rec.orbit = {o.perigee_altitude, o.apogee_altitude, o.inclination};
+    }
     if (r.impacted) {
       // The intact vehicle: the reference areas of the bodies still attached at impact.
       double frontal = 0.0;

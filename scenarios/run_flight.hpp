@@ -2,6 +2,8 @@
 /// One run of a campaign, without any I/O: draw its dispersed mission and its failure scenario,
 /// fly the vehicle with that failure, fly every dropped element and every fragment to impact,
 /// and return the impacts (and, for a replay, the whole flight).
+#include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -54,6 +56,9 @@ struct RunRecord {
   std::vector<Impact> impacts;
   std::int64_t steps = 0, rhs_evaluations = 0;
   double wall_time = 0.0;  ///< s
+  /// The osculating orbit of a run that ends in orbit: perigee and apogee altitude above the
+  /// equatorial radius (m) and inclination (rad); NaN otherwise.
+  std::array<double, 3> orbit{NAN, NAN, NAN};
 };
 
 /// True if two records of a run have bit-identical dispersed values and impacts (a replay).

@@ -22,7 +22,11 @@ Eigen::Matrix3d commanded_dcm(const AttitudeProgramme& p, double t, const Eigen:
                               double airspeed) {
   if (p.mode == AttitudeProgramme::Mode::gravity_turn && t >= p.turn_start && t < p.turn_end &&
       airspeed > p.turn_min_airspeed) {
-    return dcm_along(v_air_v / airspeed);  // body X along the air-relative velocity
+    if (!p.turn_in_plane) return dcm_along(v_air_v / airspeed);  // body X along the air-relative velocity
+    const double az = p.programmed(t).yaw;
+    const Eigen::Vector3d normal(-std::sin(az), std::cos(az), 0.0);  // horizontal, across the azimuth (NED)
+    const Eigen::Vector3d in_plane = v_air_v - normal.dot(v_air_v) * normal;
+    if (in_plane.norm() > 1e-3 * airspeed) return dcm_along(in_plane.normalized());
   }
   return frames::dcm_from_euler(p.programmed(t));
 }

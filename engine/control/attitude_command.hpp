@@ -24,6 +24,10 @@ struct AttitudeProgramme {
   double turn_end = 1e300;    ///< s; back to the programme from here on
   /// Below this airspeed (m/s) the gravity turn holds the last programme attitude.
   double turn_min_airspeed = 50.0;
+  /// In the launch plane: the turn points the body along the air-relative velocity projected
+  /// into the vertical plane of the programme's azimuth (zero angle of attack in pitch, the
+  /// crosswind taken as sideslip), so crosswinds do not steer the trajectory out of its plane.
+  bool turn_in_plane = false;
 
   /// Programmed Euler angles at t (bank 0), held constant outside the table.
   frames::EulerAngles programmed(double t) const;

@@ -13,6 +13,8 @@ std::string to_string(Failure::Kind k) {
     case Failure::Kind::no_separation: return "no_separation";
     case Failure::Kind::premature_separation: return "premature_separation";
     case Failure::Kind::breakup: return "breakup";
+    case Failure::Kind::guidance_freeze: return "guidance_freeze";
+    case Failure::Kind::navigation_error: return "navigation_error";
   }
   return "?";
 }

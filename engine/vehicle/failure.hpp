@@ -19,6 +19,8 @@ struct Failure {
     no_separation,         ///< `element` never separates
     premature_separation,  ///< `element` separates at the onset time
     breakup,               ///< the vehicle breaks up (at onset, or at the q-alpha limit)
+    guidance_freeze,       ///< loss of guidance: the thrust direction stays the last commanded one
+    navigation_error,      ///< the navigated state is off by a bias: the guidance steers to a wrong target
   };
   Kind kind = Kind::none;
   double time = std::numeric_limits<double>::infinity();  ///< s after liftoff
@@ -30,6 +32,10 @@ struct Failure {
   /// Aerodynamic load limit for breakup (Pa rad, q times total angle of attack); breakup also
   /// happens at `time` when that is finite.
   double q_alpha_limit = std::numeric_limits<double>::infinity();
+  /// navigation_error: what the navigation adds to the true inertial position (m) and velocity
+  /// (m/s) from the onset on (a bias, e.g. an IMU misalignment at a restart).
+  Eigen::Vector3d navigation_position_bias = Eigen::Vector3d::Zero();
+  Eigen::Vector3d navigation_velocity_bias = Eigen::Vector3d::Zero();
 };
 
 std::string to_string(Failure::Kind kind);

@@ -125,6 +125,22 @@ void VehicleEvents::apply_failure(double t, VehicleState& x) {
       if (f.element >= 0) jettison(static_cast<std::size_t>(f.element), t, x);
       break;
     case FK::breakup: mode_->broken_up = true; break;
+    case FK::guidance_freeze: {
+      // The thrust direction of the moment, held in inertial space from now on.
+      const Eigen::Vector3d d = mode_->guided ? guided_direction(*mode_, t)
+                                              : Eigen::Vector3d(c_ib(system_->environment(), x).col(0));
+      mode_->steering = guidance::Steering{};
+      mode_->steering.lambda = d;
+      mode_->steering.valid = true;
+      mode_->previous_steering = mode_->steering;
+      mode_->guidance_frozen = true;
+      mode_->guided = true;
+      break;
+    }
+    case FK::navigation_error:
+      mode_->navigation_position_bias = f.navigation_position_bias;
+      mode_->navigation_velocity_bias = f.navigation_velocity_bias;
+      break;
     case FK::none:
     case FK::no_separation: break;
   }

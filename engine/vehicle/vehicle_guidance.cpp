@@ -23,6 +23,26 @@ guidance::Stages VehicleEvents::guidance_stages(double t, const VehicleState& x)
   guidance::Stages st;
   const auto tanks = propellant_states(m, *mode_, x, t);
   double mass = mode_->stack.evaluate(std::span<const mass::PropellantState>(tanks.data(), mode_->stack.tank_count())).mass;
+  std::array<bool, kMaxElements> dropped{};
+  auto drop = [&](std::size_t e) {
+    if (!dropped[e] && mode_->attached[e]) mass -= element_dry_mass_[e], dropped[e] = true;
+  };
+  // A burn from `from` for `duration`, split where a scheduled jettison drops mass during it
+  // (the fairing during the second stage): PEGAS's "virtual stages".
+  auto burn = [&](double thrust, double ve, double from, double duration) {
+    double at = from;
+    const double to = from + duration;
+    for (std::size_t j = next_; j < schedule_.size() && st.count < guidance::kMaxStages - 1; ++j) {
+      const Scheduled& sc = schedule_[j];
+      if (sc.kind != jettison_kind || sc.t <= at || sc.t >= to) continue;
+      st.add({guidance::Stage::Mode::constant_thrust, thrust, ve, mass, 0.0, sc.t - at});
+      mass -= thrust / ve * (sc.t - at);
+      drop(static_cast<std::size_t>(sc.index));
+      at = sc.t;
+    }
+    st.add({guidance::Stage::Mode::constant_thrust, thrust, ve, mass, 0.0, to - at});
+    mass -= thrust / ve * (to - at);
+  };
   // The burn now: the burning motors together, until the first of them stops.
   double thrust = 0, flow = 0, end = kNever;
   for (std::size_t k = 0; k < m.motors.size(); ++k) {
@@ -37,21 +57,11 @@ guidance::Stages VehicleEvents::guidance_stages(double t, const VehicleState& x)
   }
   double now = t;
   if (thrust > 0 && flow > 0) {
-    guidance::Stage s;
-    s.thrust = thrust;
-    s.exhaust_velocity = thrust / flow;
-    s.mass = mass;
-    s.burn_time = std::max(0.0, end - t);
-    st.add(s);
-    mass -= flow * s.burn_time;
+    burn(thrust, thrust / flow, t, std::max(0.0, end - t));
     now = end;
   }
   // The burns still to come, with the coasts before them and the masses jettisoned on the way:
   // the elements dropped after the current motors' burnout and those scheduled before each ignition.
-  std::array<bool, kMaxElements> dropped{};
-  auto drop = [&](std::size_t e) {
-    if (!dropped[e] && mode_->attached[e]) mass -= element_dry_mass_[e], dropped[e] = true;
-  };
   for (std::size_t s = next_; s < schedule_.size() && st.count < guidance::kMaxStages - 1; ++s) {
     const Scheduled& sc = schedule_[s];
     if (sc.kind != ignition) continue;
@@ -68,15 +78,10 @@ guidance::Stages VehicleEvents::guidance_stages(double t, const VehicleState& x)
       st.add(coast);
     }
     const Motor& mo = m.motors[static_cast<std::size_t>(sc.index)];
-    guidance::Stage b;
-    b.thrust = mo.spec.vacuum_thrust(0.0);
-    b.exhaust_velocity = mo.spec.isp_vacuum * propulsion::kG0;
-    b.mass = mass;
-    b.burn_time = std::min({mo.propellant_mass * b.exhaust_velocity / b.thrust, mo.cutoff_time - sc.t,
-                            mo.spec.vacuum_thrust.end_time()});
-    st.add(b);
-    mass -= b.thrust / b.exhaust_velocity * b.burn_time;
-    now = sc.t + b.burn_time;
+    const double f = mo.spec.vacuum_thrust(0.0), ve = mo.spec.isp_vacuum * propulsion::kG0;
+    const double duration = std::min({mo.propellant_mass * ve / f, mo.cutoff_time - sc.t, mo.spec.vacuum_thrust.end_time()});
+    burn(f, ve, sc.t, duration);
+    now = sc.t + duration;
   }
   return st;
 }
@@ -85,7 +90,10 @@ bool VehicleEvents::guidance_step(double t, VehicleState& x) {
   const PoweredGuidance& g = model_->upfg;
   const dynamics::Environment& env = system_->environment();
   const double mu = gravity::gm(env.gravity);
-  const Eigen::Vector3d r = x.segment<3>(dynamics::idx::position), v = x.segment<3>(dynamics::idx::velocity);
+  if (mode_->guidance_frozen) return true;  // lost: no more cycles, no cutoff (the burn runs out)
+  // The navigated state (true plus a navigation failure's bias).
+  const Eigen::Vector3d r = x.segment<3>(dynamics::idx::position) + mode_->navigation_position_bias;
+  const Eigen::Vector3d v = x.segment<3>(dynamics::idx::velocity) + mode_->navigation_velocity_bias;
   const guidance::Stages stages = guidance_stages(t, x);
   if (stages.count == 0) return true;  // nothing left to burn: the last command stays
   const bool first = !mode_->guidance_memory.started;
@@ -122,7 +130,7 @@ bool VehicleEvents::guidance_step(double t, VehicleState& x) {
   }
   mode_->steering = s;
   mode_->blend_start = t;
-  mode_->blend_time = g.cycle;
+  mode_->slew_rate = g.slew_rate;
   mode_->guided = true;
   const bool last_burn = stages.count == 1 || s.stages_used == 1;
   if (last_burn && s.tgo < g.cycle) {

@@ -1,5 +1,7 @@
 #include "vehicle/vehicle_mode.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace fp::vehicle {
@@ -23,9 +25,14 @@ VehicleMode initial_mode(const VehicleModel& model) {
 
 Eigen::Vector3d guided_direction(const VehicleMode& mode, double t) {
   const Eigen::Vector3d now = mode.steering.direction(t);
-  const double w = mode.blend_time > 0 ? (t - mode.blend_start) / mode.blend_time : 1.0;
-  if (w >= 1.0) return now;
-  return ((1.0 - w) * mode.previous_steering.direction(t) + w * now).normalized();
+  if (!(mode.slew_rate > 0)) return now;
+  const Eigen::Vector3d before = mode.previous_steering.direction(t);
+  const double angle = std::acos(std::clamp(before.dot(now), -1.0, 1.0));
+  const double allowed = mode.slew_rate * (t - mode.blend_start);
+  if (allowed >= angle || angle < 1e-12) return now;
+  // Rotate `before` towards `now` by `allowed` in their common plane.
+  const Eigen::Vector3d normal = (now - before.dot(now) * before).normalized();
+  return std::cos(allowed) * before + std::sin(allowed) * normal;
 }
 
 }  // namespace fp::vehicle

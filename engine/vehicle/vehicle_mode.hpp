@@ -21,15 +21,21 @@ struct VehicleMode {
   double hardover_azimuth = 0.0;
   bool broken_up = false;
   bool guided = false;                 ///< the closed-loop guidance steers (after its first cycle)
+  bool guidance_frozen = false;        ///< loss of guidance: no more cycles, the direction held
+  Eigen::Vector3d navigation_position_bias = Eigen::Vector3d::Zero();  ///< m, navigated - true
+  Eigen::Vector3d navigation_velocity_bias = Eigen::Vector3d::Zero();  ///< m/s
   guidance::Memory guidance_memory;    ///< what its cycles carry from one to the next
   guidance::Steering steering;         ///< the command of the last cycle, held until the next
-  guidance::Steering previous_steering;  ///< the one before: the command blends from it
-  double blend_start = 0, blend_time = 0;  ///< s: over one major cycle after each update
+  guidance::Steering previous_steering;  ///< the one before: the command slews from it
+  double blend_start = 0;   ///< s: time of the last update
+  double slew_rate = 0;     ///< rad/s: the command turns from the old law to the new at most this fast
 };
 
-/// The guidance's thrust direction at t (inertial): the last cycle's law, blended linearly from
-/// the previous cycle's over blend_time after the update so the attitude command has no step
-/// (a step would kick the attitude loop and the actuator at every cycle).
+/// The guidance's thrust direction at t (inertial): the last cycle's law, reached from the
+/// previous cycle's by a rotation at slew_rate after the update, so the attitude command has no
+/// step (a step would kick the attitude loop and the actuator at every cycle) and a large
+/// change (the first command, a guidance that changes its mind) turns the vehicle at a rate its
+/// structure and the flight termination system accept. 0: no slew limit (the new law at once).
 Eigen::Vector3d guided_direction(const VehicleMode& mode, double t);
 
 /// The mode at liftoff: everything attached, motors ignited at t = 0 burning.

@@ -5,7 +5,9 @@
 // draw the mission refuses is recorded as failed with the reason, not thrown.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -148,4 +150,88 @@ TEST_CASE("a run whose draw the mission refuses is recorded as failed, with the 
   REQUIRE(r.dispersed.size() == 1);
   CHECK(r.dispersed[0] == scenarios::draw_values(c.dispersions, c.seed, 0)[0]);
   CHECK(r.dispersed[0] < 0.0);
+}
+
+TEST_CASE("correlated draws: the copula's correlation, the marginals kept, refused matrices") {
+  // A solid motor's burn-rate trade-off: thrust scale and burn-time stretch, each N(1, 2 %), with
+  // correlation -0.97, so the total impulse (scale x stretch) varies by only
+  // sigma_I = 2 % sqrt(2 (1 - 0.97)) = 0.49 %; and a uniform key correlated with a normal one.
+  const config::CampaignSpec c = config::load_campaign(campaign_file("corr", R"(  dispersions:
+    - {key: "vehicle.elements[first_stage].motor.isp", relative: {normal: [0, 0.01]}}
+    - {key: launch.window_offset, value: {uniform: [0, 600]}}
+  thrust:
+    - {motor: strap_on, scale: {normal: [1, 0.02]}, stretch: {normal: [1, 0.02]}}
+  correlations:
+    - {values: [thrust.strap_on_1.scale, thrust.strap_on_1.stretch], matrix: [[1, -0.97], [-0.97, 1]]}
+    - {values: ["vehicle.elements[first_stage].motor.isp", launch.window_offset], matrix: [[1, 0.8], [0.8, 1]]}
+)"));
+  REQUIRE(c.dispersions.correlations.size() == 2);
+  const int n = 4000;
+  double s[6] = {0, 0, 0, 0, 0, 0}, impulse = 0, impulse2 = 0;
+  double rank_sum = 0;
+  std::vector<double> isp, window;
+  for (int run = 0; run < n; ++run) {
+    const auto v = scenarios::draw_values(c.dispersions, c.seed, static_cast<std::uint64_t>(run));
+    // columns: isp, window, strap_on_1 scale, stretch, strap_on_2 scale, stretch, ...
+    const double a = v[2], b = v[3];
+    s[0] += a, s[1] += b, s[2] += a * a, s[3] += b * b, s[4] += a * b;
+    impulse += a * b, impulse2 += a * b * a * b;
+    isp.push_back(v[0]);
+    window.push_back(v[1]);
+    CHECK(v[1] >= 0.0);
+    CHECK(v[1] <= 600.0);
+  }
+  const double ma = s[0] / n, mb = s[1] / n, va = s[2] / n - ma * ma, vb = s[3] / n - mb * mb;
+  const double rho = (s[4] / n - ma * mb) / std::sqrt(va * vb);
+  CHECK(rho == Approx(-0.97).margin(0.005));            // SE of r near -0.97 at n = 4000: ~1e-3
+  CHECK(std::sqrt(va) == Approx(0.02).epsilon(0.05));   // the marginals keep their sigma
+  CHECK(std::sqrt(vb) == Approx(0.02).epsilon(0.05));
+  const double mi = impulse / n, si = std::sqrt(impulse2 / n - mi * mi);
+  CHECK(si == Approx(0.02 * std::sqrt(2 * 0.03)).epsilon(0.08));
+  // A uniform marginal stays uniform (mean 300, sd 600 / sqrt 12) and the pair's normal scores
+  // have correlation 0.8: the Spearman rank correlation of a Gaussian copula is
+  // (6 / pi) asin(0.8 / 2) = 0.786.
+  double wm = 0, wv = 0;
+  for (double w : window) wm += w / n;
+  for (double w : window) wv += (w - wm) * (w - wm) / n;
+  CHECK(wm == Approx(300).epsilon(0.03));
+  CHECK(std::sqrt(wv) == Approx(600 / std::sqrt(12.0)).epsilon(0.03));
+  auto ranks = [](const std::vector<double>& x) {
+    std::vector<std::size_t> idx(x.size());
+    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+    std::sort(idx.begin(), idx.end(), [&](std::size_t p, std::size_t q) { return x[p] < x[q]; });
+    std::vector<double> r(x.size());
+    for (std::size_t i = 0; i < idx.size(); ++i) r[idx[i]] = static_cast<double>(i);
+    return r;
+  };
+  const auto ri = ranks(isp), rw = ranks(window);
+  const double mr = (n - 1) / 2.0;
+  double cov = 0, var = 0;
+  for (int i = 0; i < n; ++i) cov += (ri[i] - mr) * (rw[i] - mr), var += (ri[i] - mr) * (ri[i] - mr);
+  rank_sum = cov / var;
+  CHECK(rank_sum == Approx(6 / M_PI * std::asin(0.4)).margin(0.02));
+  // The first value of a group is drawn exactly as without the group; other strap-ons untouched.
+  const config::CampaignSpec plain = config::load_campaign(campaign_file("plain", R"(  dispersions:
+    - {key: "vehicle.elements[first_stage].motor.isp", relative: {normal: [0, 0.01]}}
+    - {key: launch.window_offset, value: {uniform: [0, 600]}}
+  thrust:
+    - {motor: strap_on, scale: {normal: [1, 0.02]}, stretch: {normal: [1, 0.02]}}
+)"));
+  const auto p = scenarios::draw_values(plain.dispersions, c.seed, 9), q = scenarios::draw_values(c.dispersions, c.seed, 9);
+  CHECK(p[0] == q[0]);
+  CHECK(p[2] == q[2]);
+  CHECK(p[3] != q[3]);
+  for (std::size_t k = 4; k < p.size(); ++k) CHECK(p[k] == q[k]);
+  // Refused: not positive definite, not symmetric, unknown values, a value in two groups.
+  CHECK_THAT(std::string(error_of("  thrust:\n    - {motor: first_stage, scale: {normal: [1, 0.01]}, stretch: {normal: [1, 0.01]}}\n"
+                                  "  dispersions:\n    - {key: vehicle.drag_scale, value: {normal: [1, 0.05]}}\n"
+                                  "  correlations:\n    - {values: [thrust.first_stage.scale, thrust.first_stage.stretch, vehicle.drag_scale], "
+                                  "matrix: [[1, 0.9, -0.9], [0.9, 1, 0.9], [-0.9, 0.9, 1]]}\n").what()),
+             Contains("not positive definite (its leading 3 x 3 minor)"));
+  CHECK_THAT(std::string(error_of("  thrust:\n    - {motor: first_stage, scale: {normal: [1, 0.01]}, stretch: {normal: [1, 0.01]}}\n"
+                                  "  correlations:\n    - {values: [thrust.first_stage.scale, thrust.first_stage.stretch], matrix: [[1, 0.5], [0.4, 1]]}\n").what()),
+             Contains("not symmetric"));
+  CHECK_THAT(std::string(error_of("  thrust:\n    - {motor: first_stage, scale: {normal: [1, 0.01]}}\n"
+                                  "  correlations:\n    - {values: [thrust.first_stage.scale, wind.scale], matrix: [[1, 0.5], [0.5, 1]]}\n").what()),
+             Contains("'wind.scale' is no dispersed value"));
 }

@@ -71,3 +71,27 @@ TEST_CASE("the PD law closes a single-axis loop with the designed frequency and 
   const double overshoot = std::exp(-std::numbers::pi * 0.5 / std::sqrt(1 - 0.25));
   CHECK(-peak / 0.01 == Approx(overshoot).epsilon(1e-2));
 }
+
+TEST_CASE("the gravity turn in the launch plane: zero alpha in pitch, the crosswind as sideslip") {
+  control::AttitudeProgramme p;
+  p.mode = control::AttitudeProgramme::Mode::gravity_turn;
+  p.time = {0.0, 100.0};
+  const double az = 85.0 * std::numbers::pi / 180;
+  p.pitch = {std::numbers::pi / 2, std::numbers::pi / 2};
+  p.yaw = {az, az};
+  p.turn_start = 10.0;
+  p.turn_in_plane = true;
+  // Air velocity: 300 m/s along the azimuth at 40 deg above the horizon, plus 30 m/s across it.
+  const Eigen::Vector3d along(std::cos(az), std::sin(az), 0.0), across(-std::sin(az), std::cos(az), 0.0);
+  const double g = 40.0 * std::numbers::pi / 180;
+  const Eigen::Vector3d v = 300.0 * (std::cos(g) * along - std::sin(g) * Eigen::Vector3d::UnitZ()) + 30.0 * across;
+  const Eigen::Vector3d x = control::commanded_dcm(p, 50.0, v, v.norm()).transpose() * Eigen::Vector3d::UnitX();
+  // Body X in the vertical plane of the azimuth, along the air velocity's part in that plane:
+  // its pitch is the in-plane flight-path angle (40 deg), the sideslip atan(30 / 300).
+  CHECK(std::abs(x.dot(across)) < 1e-12);
+  CHECK(std::atan2(-x.z(), x.dot(along)) == Approx(g).epsilon(1e-12));
+  CHECK(std::acos(x.dot(v.normalized())) == Approx(std::atan2(30.0, 300.0)).epsilon(1e-9));
+  // Free (the default): along the air velocity itself.
+  p.turn_in_plane = false;
+  CHECK((control::commanded_dcm(p, 50.0, v, v.norm()).transpose() * Eigen::Vector3d::UnitX() - v.normalized()).norm() < 1e-12);
+}

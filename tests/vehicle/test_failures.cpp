@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "frames/attitude.hpp"
+#include "vehicle/vehicle_events.hpp"
 #include "vehicle_fixture.hpp"
 
 using namespace fp;
@@ -170,4 +172,65 @@ TEST_CASE("breakup ends the vehicle's flight at t_f, or when q alpha exceeds the
   CHECK(last.name == "breakup q-alpha");
   const dynamics::FlightConditions fc = dynamics::flight_conditions(*l.env, last.t, last.x);
   CHECK(fc.dynamic_pressure * fc.total_alpha == Approx(h.q_alpha_limit).epsilon(1e-4));
+}
+
+namespace {
+
+test::Launch guided_with_failure(const vehicle::Failure& f) {
+  static const test::Launch base = test::load_launch("delta2-guided.yaml");
+  test::Launch l = base;
+  vehicle::VehicleModel m = *base.model;
+  m.failure = f;
+  l.model = std::make_shared<const vehicle::VehicleModel>(m);
+  return l;
+}
+
+}  // namespace
+
+TEST_CASE("loss of guidance: the thrust direction held in inertial space, the burn runs to depletion") {
+  vehicle::Failure f;
+  f.kind = Kind::guidance_freeze;
+  f.time = 300.0;
+  const auto r = test::fly(guided_with_failure(f), 1500.0, 1.0, false);
+  CHECK(has_event(r, "failure guidance_freeze"));
+  CHECK_FALSE(has_event(r, "guidance cutoff"));
+  CHECK(has_event(r, "burnout second_stage"));
+  // The body X axis in inertial space (C_BI^T e_x) from 305 s to burnout: within 1 deg of its value at 305 s.
+  const test::Launch l = guided_with_failure(f);
+  auto axis = [&](const vehicle::VehicleSample& s) {
+    return Eigen::Vector3d((frames::dcm_from_quaternion(s.x.segment<4>(dynamics::idx::quaternion)) * l.env->c_vi).row(0).transpose());
+  };
+  const Eigen::Vector3d held = axis(sample_at(r, 305.0));
+  double worst = 0;
+  for (const auto& s : r.history)
+    if (s.t >= 305.0 && s.diagnostics.vacuum_thrust > 0) worst = std::max(worst, std::acos(std::min(1.0, axis(s).dot(held))));
+  CHECK(worst < 1.0 * M_PI / 180);
+  // Without the guidance the flight misses Dawn's 185 km circular orbit by far.
+  const auto o = vehicle::osculating_orbit(r.final_state.segment<3>(dynamics::idx::position),
+                                           r.final_state.segment<3>(dynamics::idx::velocity), 3.986004418e14,
+                                           l.env->earth.equatorial_radius());
+  CHECK((std::abs(o.perigee_altitude - 185e3) > 20e3 || std::abs(o.apogee_altitude - 185e3) > 20e3));
+}
+
+TEST_CASE("navigation error: a radial position bias puts the orbit that much lower, as two-body motion predicts") {
+  // The nominal's cutoff position gives the radial direction there; the guidance, believing the
+  // vehicle 2 km higher than it is, cuts off with the target's circular speed 2 km low: an
+  // apogee there and, from vis-viva, e = dr / r and a perigee r_a (1 - e) / (1 + e).
+  const auto nominal = test::fly(guided_with_failure({}), 1500.0, 1.0, false);
+  REQUIRE(nominal.in_orbit);
+  const Eigen::Vector3d up = nominal.final_state.segment<3>(dynamics::idx::position).normalized();
+  vehicle::Failure f;
+  f.kind = Kind::navigation_error;
+  f.time = 600.0;
+  f.navigation_position_bias = 2000.0 * up;
+  const test::Launch l = guided_with_failure(f);
+  const auto r = test::fly(l, 1500.0, 1.0, false);
+  REQUIRE(r.in_orbit);
+  CHECK(has_event(r, "failure navigation_error"));
+  const double req = l.env->earth.equatorial_radius(), mu = 3.986004418e14;
+  const auto o = vehicle::osculating_orbit(r.final_state.segment<3>(dynamics::idx::position),
+                                           r.final_state.segment<3>(dynamics::idx::velocity), mu, req);
+  const double rt = req + 185e3, ra = rt - 2000.0, e = 2000.0 / rt, rp = ra * (1 - e) / (1 + e);
+  CHECK(o.apogee_altitude == Approx(ra - req).margin(300.0));
+  CHECK(o.perigee_altitude == Approx(rp - req).margin(500.0));
 }

@@ -192,9 +192,15 @@ int run(const std::vector<std::string>& args) {
   for (const auto& m : spec.failures.modes) h.mode_names.push_back(m.name);
   // Written under a temporary name and renamed when complete: a results file is never half written.
   const std::string partial = out + ".partial";
+  scenarios::InsertionStats insertion;
   output::write_campaign(partial, h, index.size(), [&](const std::function<void(const scenarios::RunRecord&)>& f) {
-    scenarios::for_each_record(journal_path, index, f);
+    scenarios::for_each_record(journal_path, index, [&](const scenarios::RunRecord& r) {
+      insertion.add(r);
+      f(r);
+    });
   });
+  insertion.finish();
+  output::write_insertion(partial, insertion);
   record_histories(partial, spec.record, ctx, journal_path, index);
   std::filesystem::rename(partial, out);
   const double rate = summary.progress.elapsed > 0 ? summary.progress.done / summary.progress.elapsed : 0.0;
@@ -202,6 +208,15 @@ int run(const std::vector<std::string>& args) {
               out.c_str(), index.size(), static_cast<unsigned long long>(summary.progress.done), summary.progress.elapsed,
               rate, summary.progress.done ? double(summary.steps) / summary.progress.done : 0.0,
               summary.progress.done ? double(summary.rhs_evaluations) / summary.progress.done : 0.0);
+  if (insertion.nominal > 0) {
+    std::printf("nominal runs: %llu, in orbit %llu (%.2f %%)", static_cast<unsigned long long>(insertion.nominal),
+                static_cast<unsigned long long>(insertion.in_orbit), 100.0 * insertion.in_orbit / insertion.nominal);
+    if (insertion.in_orbit > 1)
+      std::printf("; insertion (mean +- sd): perigee %.2f +- %.2f km, apogee %.2f +- %.2f km, inclination %.4f +- %.4f deg",
+                  insertion.mean[0] / 1e3, insertion.sd[0] / 1e3, insertion.mean[1] / 1e3, insertion.sd[1] / 1e3,
+                  insertion.mean[2] * 180 / M_PI, insertion.sd[2] * 180 / M_PI);
+    std::printf("\n");
+  }
   if (summary.interrupted) {
     std::printf("interrupted: the runs in flight were finished and kept; continue with --resume\n");
     return 130;

@@ -60,11 +60,13 @@ scenarios::FailureMode read_mode(const MapReader& parent, YAML::Node n, const st
   scenarios::FailureMode f;
   f.name = m.string("name");
   const std::string kind = m.choice("kind", {"none", "thrust_termination", "partial_thrust_loss", "tvc_hardover",
-                                             "stuck_nozzle", "tumble", "no_separation", "premature_separation", "breakup"});
+                                             "stuck_nozzle", "tumble", "no_separation", "premature_separation", "breakup",
+                                             "guidance_freeze", "navigation_error"});
   static const std::pair<const char*, K> kinds[] = {
       {"none", K::none}, {"thrust_termination", K::thrust_termination}, {"partial_thrust_loss", K::partial_thrust_loss},
       {"tvc_hardover", K::tvc_hardover}, {"stuck_nozzle", K::stuck_nozzle}, {"tumble", K::tumble},
-      {"no_separation", K::no_separation}, {"premature_separation", K::premature_separation}, {"breakup", K::breakup}};
+      {"no_separation", K::no_separation}, {"premature_separation", K::premature_separation}, {"breakup", K::breakup},
+      {"guidance_freeze", K::guidance_freeze}, {"navigation_error", K::navigation_error}};
   for (const auto& [word, k] : kinds)
     if (kind == word) f.kind = k;
   const bool timed = f.kind != K::none && f.kind != K::no_separation;
@@ -80,6 +82,10 @@ scenarios::FailureMode read_mode(const MapReader& parent, YAML::Node n, const st
     f.thrust_fraction = read_distribution(m.map("thrust_fraction"), 1.0);
   if (f.kind == K::tumble && m.has("rate_dps"))
     f.rate_magnitude = read_distribution(m.map("rate_dps"), kDeg);
+  if ((f.kind == K::guidance_freeze || f.kind == K::navigation_error) && !v.upfg.enabled)
+    m.fail("kind", "a guidance failure needs a vehicle under closed-loop guidance (vehicle.guidance.upfg)");
+  if (f.kind == K::navigation_error && m.has("position_bias_m")) f.position_bias = read_distribution(m.map("position_bias_m"), 1.0);
+  if (f.kind == K::navigation_error && m.has("velocity_bias_mps")) f.velocity_bias = read_distribution(m.map("velocity_bias_mps"), 1.0);
   if (f.kind == K::no_separation || f.kind == K::premature_separation)
     f.element = element_index(m, "element", v, m.string("element"));
   if (f.kind == K::breakup && m.has("q_alpha_limit_kpa_deg"))

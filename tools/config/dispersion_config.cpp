@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "config/dispersion_config.hpp"
 
 #include <cstdio>
@@ -176,6 +177,40 @@ dispersions::Distribution read_distribution(MapReader m, double scale) {
               "{truncated_normal: [mean, sigma, lo, hi]}, {triangular: [a, mode, b]} or {lognormal: [median, factor]}");
 }
 
+/// campaign.correlations: [{values: [NAME, ...], matrix: [[1, r], [r, 1]]}], NAME a dispersed
+/// key path (as written in dispersions) or a recorded thrust/wind value (thrust.MOTOR.scale).
+void read_correlations(MapReader& c, const YAML::Node& root, scenarios::DispersionSet& set) {
+  const std::vector<std::string> columns = set.columns();
+  std::set<std::size_t> used;
+  c.sequence("correlations", [&](YAML::Node n, const std::string& path) {
+    MapReader g = c.reader(n, path);
+    std::vector<std::size_t> index;
+    g.sequence("values", [&](YAML::Node v, const std::string& vpath) {
+      if (!v.IsScalar()) throw ConfigError(g.where(v, vpath), vpath, "expected the name of a dispersed value");
+      std::string name = v.Scalar();
+      if (const auto found = find_key_path(root, name)) name = found->second;  // list items by index
+      const auto it = std::find(columns.begin(), columns.end(), name);
+      if (it == columns.end()) throw ConfigError(g.where(v, vpath), vpath, "'" + name + "' is no dispersed value of this campaign");
+      const auto k = static_cast<std::size_t>(it - columns.begin());
+      if (!used.insert(k).second) throw ConfigError(g.where(v, vpath), vpath, "'" + name + "' is in two correlation groups");
+      index.push_back(k);
+    });
+    std::vector<std::vector<double>> matrix;
+    g.sequence("matrix", [&](YAML::Node row, const std::string& rpath) {
+      if (!row.IsSequence()) throw ConfigError(g.where(row, rpath), rpath, "expected a row [r1, r2, ...]");
+      std::vector<double> r;
+      for (std::size_t j = 0; j < row.size(); ++j) r.push_back(g.number_at(row[j], rpath + "[" + std::to_string(j) + "]", Range::closed(-1, 1)));
+      matrix.push_back(std::move(r));
+    });
+    try {
+      set.correlations.push_back(scenarios::correlation_group(std::move(index), matrix));
+    } catch (const std::invalid_argument& e) {
+      g.fail("matrix", e.what());
+    }
+    g.finish();
+  });
+}
+
 scenarios::DispersionSet read_dispersions(MapReader& c, const Document& doc, const vehicle::LaunchSpec& mission,
                                           std::uint64_t seed) {
   scenarios::DispersionSet set;
@@ -209,6 +244,7 @@ scenarios::DispersionSet read_dispersions(MapReader& c, const Document& doc, con
   if (c.has("thrust"))
     c.sequence("thrust", [&](YAML::Node n, const std::string& path) { read_thrust(c.reader(n, path), mission, set.thrust); });
   if (auto w = c.optional_map("wind")) set.wind = read_wind(std::move(*w));
+  if (c.has("correlations")) read_correlations(c, root, set);
   return set;
 }
 

@@ -53,6 +53,7 @@ void read_upfg(MapReader& m, vehicle::VehicleModel& v) {
   g.enabled = true;
   g.start = m.number("start", Range::positive());
   g.cycle = m.number_or("cycle", 1.0, Range{0.05, 10.0});
+  g.slew_rate = m.number_or("slew_rate_dps", 2.0, Range{0.0, 90.0}) * kDeg;
   g.freeze_tgo = m.number_or("freeze_tgo", 4.0, Range{0.0, 60.0});
   g.shutdown_impulse = m.number_or("shutdown_impulse", 0.0, Range{0.0, 1e9});
   MapReader t = m.map("target");
@@ -87,6 +88,7 @@ void read_guidance(std::optional<MapReader> om, vehicle::VehicleModel& v) {
       v.guidance.turn_start = m.number("turn_start", Range::non_negative());
       v.guidance.turn_end = m.number_or("turn_end", 1e300, Range::positive());
       if (v.guidance.turn_end <= v.guidance.turn_start) m.fail("turn_end", "must be after turn_start");
+      v.guidance.turn_in_plane = m.choice("turn_plane", {"free", "launch"}, "free") == "launch";
     }
     if (m.has("cutoff_perigee_altitude"))
       v.cutoff_perigee_altitude = m.number("cutoff_perigee_altitude", Range::positive());

@@ -117,6 +117,9 @@ void write_campaign(const std::string& path, const CampaignHeader& h, std::size_
     const std::size_t steps = runs.numeric("steps", 1, "1", "accepted steps, all bodies");
     const std::size_t rhs = runs.numeric("rhs_evaluations", 1, "1", "right-hand-side evaluations, all bodies");
     const std::size_t wall = runs.numeric("wall_time", 1, "s", "wall time of the run (not reproducible)");
+    const std::size_t orbit = runs.numeric("orbit", 3, "m, m, deg",
+                                           "osculating perigee and apogee altitude (above the equatorial radius) and "
+                                           "inclination of a run that ends in orbit; NaN otherwise");
     const std::size_t stratum = runs.numeric("stratum", 1, "1", "row of /strata (-1: no probability model)");
     const std::size_t weight = runs.numeric(
         "weight", 1, "1", "probability per flight the run stands for: P(stratum) / runs of the stratum (1 / runs without a probability model)");
@@ -166,6 +169,9 @@ void write_campaign(const std::string& path, const CampaignHeader& h, std::size_
       runs.put(steps, static_cast<double>(r.steps));
       runs.put(rhs, static_cast<double>(r.rhs_evaluations));
       runs.put(wall, r.wall_time);
+      runs.put(orbit, r.orbit[0]);
+      runs.put(orbit, r.orbit[1]);
+      runs.put(orbit, r.orbit[2] * kDeg);
       const int st = stratified ? h.strata.stratum_of(r.run) : -1;
       runs.put(stratum, st);
       runs.put(weight, stratified ? h.strata.strata()[static_cast<std::size_t>(st)].weight() : 1.0 / static_cast<double>(h.runs));
@@ -201,6 +207,27 @@ void write_campaign(const std::string& path, const CampaignHeader& header,
   write_campaign(path, header, runs.size(), [&](const std::function<void(const scenarios::RunRecord&)>& f) {
     for (const auto& [id, r] : runs) f(r);
   });
+}
+
+void write_insertion(const std::string& path, const scenarios::InsertionStats& s) {
+  H5::Exception::dontPrint();
+  try {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    H5::Group g = f.createGroup("/insertion");
+    write_attribute(g, "description", std::string("orbits of the nominal (no-failure) runs: osculating perigee and apogee "
+                                                  "altitude above the equatorial radius, inclination"));
+    write_attribute(g, "nominal_runs", static_cast<double>(s.nominal));
+    write_attribute(g, "in_orbit", static_cast<double>(s.in_orbit));
+    write_attribute(g, "in_orbit_fraction", s.nominal ? static_cast<double>(s.in_orbit) / static_cast<double>(s.nominal) : NAN);
+    const double scale[3] = {1e-3, 1e-3, kDeg};
+    const char* name[3] = {"perigee_km", "apogee_km", "inclination_deg"};
+    for (int k = 0; k < 3; ++k) {
+      write_attribute(g, std::string(name[k]) + "_mean", s.mean[static_cast<std::size_t>(k)] * scale[k]);
+      write_attribute(g, std::string(name[k]) + "_sd", s.sd[static_cast<std::size_t>(k)] * scale[k]);
+    }
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(path + ": cannot add /insertion (" + e.getDetailMsg() + ")");
+  }
 }
 
 }  // namespace fp::output

@@ -20,6 +20,7 @@
 #include <map>
 #include <string>
 
+#include "scenarios/insertion.hpp"
 #include "scenarios/run_flight.hpp"
 
 namespace fp::output {
@@ -41,5 +42,9 @@ void write_campaign(const std::string& path, const CampaignHeader& header, std::
 /// The same from records in memory.
 void write_campaign(const std::string& path, const CampaignHeader& header,
                     const std::map<std::uint64_t, scenarios::RunRecord>& runs);
+
+/// Adds /insertion to a results file: attributes nominal_runs, in_orbit, in_orbit_fraction, and
+/// mean and sd (perigee km, apogee km, inclination deg) of the nominal runs that reached orbit.
+void write_insertion(const std::string& path, const scenarios::InsertionStats& stats);
 
 }  // namespace fp::output
