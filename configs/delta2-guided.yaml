@@ -50,9 +50,37 @@ vehicle:
       - [3, 90, 85]
       - [10, 77.5, 85]         # pitch kick, done while q < ~3 kPa; 2 deg more than delta2-ascent's
       - [12, 77.5, 85]         # for the mean tailwind below (it lofts a zero-alpha turn); turn_start
-      - [116, 17.8, 85]        # turn_end (q ~2 kPa); the guidance steers from here
+      # The nominal's own zero-alpha turn in this wind, sampled every 4 s (footprint simulate):
+      # the reference attitude that turn_relief blends with the air-relative velocity.
+      - [16, 76.54, 85]
+      - [20, 72.88, 85]
+      - [24, 69.35, 85]
+      - [28, 66.02, 85]
+      - [32, 62.99, 85]
+      - [36, 60.17, 85]
+      - [40, 57.51, 85]
+      - [44, 55.01, 85]
+      - [48, 52.69, 85]
+      - [52, 50.48, 85]
+      - [56, 48.35, 85]
+      - [60, 46.07, 85]
+      - [64, 43.91, 85]
+      - [68, 41.78, 85]
+      - [72, 39.63, 85]
+      - [76, 37.57, 85]
+      - [80, 35.53, 85]
+      - [84, 33.58, 85]
+      - [88, 31.64, 85]
+      - [92, 29.71, 85]
+      - [96, 27.80, 85]
+      - [100, 25.93, 85]
+      - [104, 24.10, 85]
+      - [108, 22.30, 85]
+      - [112, 20.56, 85]
+      - [116, 18.86, 85]        # turn_end (q ~2 kPa); the guidance steers from here
     turn_start: 12
     turn_plane: launch         # zero alpha in pitch; crosswinds flown as sideslip, not followed
+    turn_relief: 0.5           # half the zero-alpha turn, half the reference attitude above
     turn_end: 116
     upfg:                      # closed loop from turn_end to insertion
       start: 116               # s

@@ -22,11 +22,18 @@ Eigen::Matrix3d commanded_dcm(const AttitudeProgramme& p, double t, const Eigen:
                               double airspeed) {
   if (p.mode == AttitudeProgramme::Mode::gravity_turn && t >= p.turn_start && t < p.turn_end &&
       airspeed > p.turn_min_airspeed) {
-    if (!p.turn_in_plane) return dcm_along(v_air_v / airspeed);  // body X along the air-relative velocity
-    const double az = p.programmed(t).yaw;
-    const Eigen::Vector3d normal(-std::sin(az), std::cos(az), 0.0);  // horizontal, across the azimuth (NED)
-    const Eigen::Vector3d in_plane = v_air_v - normal.dot(v_air_v) * normal;
-    if (in_plane.norm() > 1e-3 * airspeed) return dcm_along(in_plane.normalized());
+    Eigen::Vector3d d = v_air_v / airspeed;  // body X along the air-relative velocity
+    const frames::EulerAngles reference = p.programmed(t);
+    if (p.turn_in_plane) {
+      const double az = reference.yaw;
+      const Eigen::Vector3d normal(-std::sin(az), std::cos(az), 0.0);  // horizontal, across the azimuth (NED)
+      const Eigen::Vector3d in_plane = d - normal.dot(d) * normal;
+      if (in_plane.norm() > 1e-3) d = in_plane.normalized();
+    }
+    if (p.turn_relief >= 1.0) return dcm_along(d);
+    const Eigen::Vector3d programmed = frames::dcm_from_euler(reference).transpose() * Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d blend = (1.0 - p.turn_relief) * programmed + p.turn_relief * d;
+    return dcm_along(blend.norm() > 1e-6 ? Eigen::Vector3d(blend.normalized()) : programmed);
   }
   return frames::dcm_from_euler(p.programmed(t));
 }

@@ -28,6 +28,12 @@ struct AttitudeProgramme {
   /// into the vertical plane of the programme's azimuth (zero angle of attack in pitch, the
   /// crosswind taken as sideslip), so crosswinds do not steer the trajectory out of its plane.
   bool turn_in_plane = false;
+  /// Load relief of the turn: the body points along (1 - k) d_programme + k d_air (normalised),
+  /// k = 1 the pure zero-alpha turn, k < 1 follows the programme's reference attitude (the
+  /// nominal's turn, tabulated) and takes only the share k of a dispersed flight's wind and
+  /// trajectory deviation as attitude, which keeps a low-thrust or headwind flight from turning
+  /// over (a gravity turn is unstable in flight-path angle) at the cost of some angle of attack.
+  double turn_relief = 1.0;
 
   /// Programmed Euler angles at t (bank 0), held constant outside the table.
   frames::EulerAngles programmed(double t) const;

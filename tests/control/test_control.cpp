@@ -95,3 +95,21 @@ TEST_CASE("the gravity turn in the launch plane: zero alpha in pitch, the crossw
   p.turn_in_plane = false;
   CHECK((control::commanded_dcm(p, 50.0, v, v.norm()).transpose() * Eigen::Vector3d::UnitX() - v.normalized()).norm() < 1e-12);
 }
+
+TEST_CASE("turn relief blends the reference attitude with the air-relative velocity") {
+  control::AttitudeProgramme p;
+  p.mode = control::AttitudeProgramme::Mode::gravity_turn;
+  p.time = {0.0, 100.0};
+  p.pitch = {0.8, 0.8};  // the reference: 0.8 rad above the horizon, due north
+  p.yaw = {0.0, 0.0};
+  p.turn_start = 10.0;
+  p.turn_relief = 0.5;
+  // The air velocity 0.6 rad above the horizon, due north: the command halfway between
+  // (equal unit vectors' normalised mean bisects the angle): 0.7 rad.
+  const Eigen::Vector3d v(std::cos(0.6), 0.0, -std::sin(0.6));
+  const Eigen::Vector3d x = control::commanded_dcm(p, 50.0, 250.0 * v, 250.0).transpose() * Eigen::Vector3d::UnitX();
+  CHECK(std::atan2(-x.z(), x.x()) == Approx(0.7).epsilon(1e-12));
+  p.turn_relief = 0.0;  // the reference alone
+  const Eigen::Vector3d y = control::commanded_dcm(p, 50.0, 250.0 * v, 250.0).transpose() * Eigen::Vector3d::UnitX();
+  CHECK(std::atan2(-y.z(), y.x()) == Approx(0.8).epsilon(1e-12));
+}

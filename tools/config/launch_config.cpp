@@ -89,6 +89,7 @@ void read_guidance(std::optional<MapReader> om, vehicle::VehicleModel& v) {
       v.guidance.turn_end = m.number_or("turn_end", 1e300, Range::positive());
       if (v.guidance.turn_end <= v.guidance.turn_start) m.fail("turn_end", "must be after turn_start");
       v.guidance.turn_in_plane = m.choice("turn_plane", {"free", "launch"}, "free") == "launch";
+      v.guidance.turn_relief = m.number_or("turn_relief", 1.0, Range::closed(0.0, 1.0));
     }
     if (m.has("cutoff_perigee_altitude"))
       v.cutoff_perigee_altitude = m.number("cutoff_perigee_altitude", Range::positive());
