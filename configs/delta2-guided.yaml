@@ -91,7 +91,10 @@ vehicle:
       target: {perigee_km: 185, apogee_km: 185, inclination_deg: 28.6, pass: ascending}
     natural_frequency: 2.0
     damping: 0.7
-  tvc: {max_angle_deg: 6, max_rate_dps: 10, time_constant: 0.1}
+  # Roll control: the first stage's verniers and the second stage's reaction jets (illustrative
+  # authority). Without it the roll drifts and, as the propellant (and the roll inertia) goes,
+  # spins up (thesis Eq. 2-33's dI/dt term): a 1 deg/s roll at liftoff reaches 25 deg/s by SECO.
+  tvc: {max_angle_deg: 6, max_rate_dps: 10, time_constant: 0.1, roll_torque_max_nm: 2000}
   # Illustrative limits (not published Delta II values): the structure fails at about three
   # times the nominal's largest q-alpha (~45 kPa deg at max q); the flight termination system
   # destroys a vehicle turning faster than 25 deg/s (the nominal stays below 3 deg/s).

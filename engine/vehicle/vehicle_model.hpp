@@ -82,6 +82,9 @@ struct VehicleModel {
   double actuator_time_constant = 0.05;  ///< s
   double max_gimbal = 0.0;               ///< rad, limit of the shared TVC actuator
   double max_gimbal_rate = 0.0;          ///< rad/s
+  /// N m: roll control (verniers, reaction jets) on the roll error and rate with the attitude
+  /// loop's gains, at most this torque; 0: no roll control (the roll drifts).
+  double max_roll_torque = 0.0;
   bool jet_damping = false;
   aero::CpOption cp;  ///< Barrowman, or the thesis's one calibre aft of the CM
   double drag_scale = 1.0;  ///< multiplies every body's axial-force coefficient C_A (a dispersion)

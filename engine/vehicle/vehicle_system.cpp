@@ -1,5 +1,6 @@
 #include "vehicle/vehicle_system.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 
@@ -102,6 +103,7 @@ void VehicleSystem::evaluate(const VehicleState& x, double t, VehicleState& dxdt
     const Eigen::Vector3d e = control::attitude_error(c_bv, c_cv);
     const Eigen::Vector3d wanted = ms.inertia * control::wanted_angular_acceleration(model.gains, e, w);
     command = control::gimbal_command(wanted, effectiveness, model.max_gimbal);
+    if (model.max_roll_torque > 0.0) torque_b.x() += std::clamp(wanted.x(), -model.max_roll_torque, model.max_roll_torque);
   }
   // Without thrust on a gimballed motor the actuator holds (no control authority, and no stiff
   // actuator mode to integrate through a coast).

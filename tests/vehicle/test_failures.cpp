@@ -234,3 +234,28 @@ TEST_CASE("navigation error: a radial position bias puts the orbit that much low
   CHECK(o.apogee_altitude == Approx(ra - req).margin(300.0));
   CHECK(o.perigee_altitude == Approx(rp - req).margin(500.0));
 }
+
+TEST_CASE("roll: without control the roll's angular momentum is kept (it spins up as the inertia drops); roll control holds it") {
+  // Thesis Eq. 2-33 about the roll axis of an axisymmetric stack without roll torques:
+  // d(I_xx w_x)/dt = 0, so w_x(t) = w_x(0) I_xx(0) / I_xx(t).
+  auto flight = [](double roll_torque) {
+    test::Launch l = test::load_launch("delta2-guided.yaml", {"launch.body_rate_dps.p=1"});
+    vehicle::VehicleModel m = *l.model;
+    m.max_roll_torque = roll_torque;
+    m.fts_rate_limit = vehicle::kNever;
+    l.model = std::make_shared<const vehicle::VehicleModel>(m);
+    return test::fly(l, 250.0, 1.0, false);
+  };
+  const auto free = flight(0.0);
+  auto h = [&](double t) {
+    const auto& s = sample_at(free, t);
+    return s.diagnostics.mass.inertia(0, 0) * s.x[dynamics::idx::rate];
+  };
+  // Between separations (a jettisoned strap-on or stage takes its own share away).
+  for (double t : {10.0, 30.0, 63.0}) CHECK(h(t) == Approx(h(0.0)).epsilon(1e-4));
+  for (double t : {100.0, 200.0, 240.0}) CHECK(h(t) == Approx(h(66.0)).epsilon(1e-4));
+  const auto& s0 = sample_at(free, 0.0);
+  CHECK(sample_at(free, 200.0).x[dynamics::idx::rate] > 2.0 * s0.x[dynamics::idx::rate]);  // spun up
+  const auto held = flight(2000.0);
+  for (double t : {60.0, 200.0}) CHECK(std::abs(sample_at(held, t).x[dynamics::idx::rate]) < 0.1 * M_PI / 180);
+}

@@ -106,6 +106,7 @@ void read_tvc(std::optional<MapReader> om, vehicle::VehicleModel& v) {
   v.max_gimbal = m.number("max_angle_deg", Range::closed(0.0, 30.0)) * kDeg;
   v.max_gimbal_rate = m.number("max_rate_dps", Range::positive()) * kDeg;
   v.actuator_time_constant = m.number_or("time_constant", 0.05, Range{1e-3, 10.0});
+  v.max_roll_torque = m.number_or("roll_torque_max_nm", 0.0, Range{0.0, 1e8});
   m.finish();
 }
 
