@@ -63,9 +63,15 @@ done
 # Shards merged = one campaign; merge refuses another campaign's shard and a run twice.
 check "two shards run" "$fp run $camp --out $tmp/s0.h5 --runs 48 --shard 0/2 --quiet > /dev/null && $fp run $camp --out $tmp/s1.h5 --runs 48 --shard 1/2 --quiet > /dev/null"
 check "merge joins the shards" "$fp merge $tmp/m.h5 $tmp/s1.h5 $tmp/s0.h5 > /dev/null"
-for d in /impacts/position_g /impacts/time /impacts/body_name /runs/run /runs/end /runs/failure_time /runs/dispersed /runs/rate_impulse; do
+for d in /impacts/position_g /impacts/time /impacts/body_name /runs/run /runs/end /runs/failure_time /runs/dispersed /runs/rate_impulse /runs/orbit; do
   check "merged shards = one campaign: $d" "same $d $tmp/full.h5 $tmp/m.h5"
 done
+check "merged shards = one campaign: the insertion statistics" "/usr/bin/python3 -c '
+import h5py, math, sys
+a, b = (dict(h5py.File(f)[\"insertion\"].attrs) for f in sys.argv[1:])
+for k, v in a.items():
+    if isinstance(v, float) and not math.isnan(v): assert abs(v - b[k]) <= 1e-9 * max(1.0, abs(v)), k
+assert a[\"nominal_runs\"] == b[\"nominal_runs\"] > 0' $tmp/full.h5 $tmp/m.h5"
 check "merge refuses another campaign" "$fp run $camp --out $tmp/other.h5 --runs 48 --shard 1/2 --set campaign.seed=3 --quiet > /dev/null && ! $fp merge $tmp/x.h5 $tmp/s0.h5 $tmp/other.h5 2> $tmp/err.txt && grep -q 'another campaign' $tmp/err.txt"
 check "merge refuses a run twice" "! $fp merge $tmp/x.h5 $tmp/s0.h5 $tmp/s0.h5 2> $tmp/err.txt && grep -q 'is in both' $tmp/err.txt"
 # Replay: a run re-flown from the results file reproduces its recorded impacts exactly.

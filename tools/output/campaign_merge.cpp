@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 
+#include "output/campaign_file.hpp"
+#include "output/h5_arrays.hpp"
 #include "output/h5_helpers.hpp"
 
 namespace fp::output {
@@ -165,6 +168,29 @@ MergeSummary merge_campaigns(const std::string& out, const std::vector<std::stri
     summary.impacts = impacts.size();
   } catch (const H5::Exception& e) {
     throw std::runtime_error(out + ": cannot write the merged file (" + e.getDetailMsg() + ")");
+  }
+  // The insertion statistics of the whole campaign, from the merged runs.
+  try {
+    scenarios::InsertionStats stats;
+    {
+      const H5::H5File f(out, H5F_ACC_RDONLY);
+      const H5::Group g = f.openGroup("/runs");
+      if (g.nameExists("orbit")) {
+        const std::vector<std::string> kind = read_strings(g, "failure_kind");
+        std::size_t rows = 0, cols = 0;
+        const std::vector<double> orbit = read_matrix(g, "orbit", rows, cols);
+        for (std::size_t i = 0; i < kind.size() && cols == 3 && i < rows; ++i) {
+          scenarios::RunRecord r;
+          if (kind[i] != vehicle::to_string(vehicle::Failure::Kind::none)) r.failure.kind = vehicle::Failure::Kind::breakup;
+          r.orbit = {orbit[3 * i], orbit[3 * i + 1], orbit[3 * i + 2] * std::numbers::pi / 180};
+          stats.add(r);
+        }
+      }
+    }
+    stats.finish();
+    if (stats.nominal > 0) write_insertion(out, stats);
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(out + ": cannot add the insertion statistics (" + e.getDetailMsg() + ")");
   }
   return summary;
 }
