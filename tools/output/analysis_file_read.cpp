@@ -168,9 +168,12 @@ Assessment read_analysis(const std::string& path) {
     a.run_weight = read_number_attribute(root, "run_weight");
     a.settings.probability_scale = read_number_attribute(root, "probability_scale");
     const std::string population = read_string_attribute(root, "population");
-    if (population != "none")
-      a.settings.population = assessment::PopulationSource{read_string_attribute(root, "population_file"), "",
-                                                           population == "synthetic", 0};
+    if (population != "none") {
+      assessment::PopulationSource p;
+      p.file = read_string_attribute(root, "population_file");
+      p.synthetic = population == "synthetic";
+      a.settings.population = p;
+    }
     const H5::Group spec = f.openGroup("/spec");
     a.campaign_yaml = read_string_attribute(spec, "campaign_yaml");
     a.mission_yaml = read_string_attribute(spec, "mission_yaml");
@@ -189,7 +192,11 @@ Assessment read_analysis(const std::string& path) {
       const auto risk = read_values(g, "risk", name.size());
       for (std::size_t k = 0; k < name.size(); ++k) {
         a.settings.risk_points.push_back({name[k], {lat[k] * kRad, lon[k] * kRad}});
-        a.risk.push_back({name[k], {lat[k] * kRad, lon[k] * kRad}, risk[k]});
+        assessment::RiskResult r;
+        r.name = name[k];
+        r.point = {lat[k] * kRad, lon[k] * kRad};
+        r.risk = risk[k];
+        a.risk.push_back(r);
       }
     }
     a.iip = track(f.openGroup("/iip"), true);
