@@ -6,14 +6,17 @@
 namespace fp::scenarios {
 
 void InsertionStats::add(const RunRecord& r) {
-  if (r.failure.kind != vehicle::Failure::Kind::none) return;
+  if (r.failure.kind == vehicle::Failure::Kind::none) add_nominal(r.orbit);
+}
+
+void InsertionStats::add_nominal(const std::array<double, 3>& orbit) {
   ++nominal;
-  if (!std::isfinite(r.orbit[0])) return;
+  if (!std::isfinite(orbit[0])) return;
   ++in_orbit;
   for (std::size_t k = 0; k < 3; ++k) {
     // Shifted by the first orbit's value: the sums of squares keep their precision.
-    if (in_orbit == 1) mean[k] = r.orbit[k];
-    const double d = r.orbit[k] - mean[k];
+    if (in_orbit == 1) mean[k] = orbit[k];
+    const double d = orbit[k] - mean[k];
     sum_[k] += d;
     sum2_[k] += d * d;
   }

@@ -14,6 +14,8 @@ struct InsertionStats {
   std::array<double, 3> mean{}, sd{};  ///< perigee, apogee (m), inclination (rad)
   /// Adds a run (failure runs are not counted).
   void add(const RunRecord& r);
+  /// Adds a nominal run with its orbit (perigee, apogee m, inclination rad; NaN: not in orbit).
+  void add_nominal(const std::array<double, 3>& orbit);
   /// Turns the sums into means and standard deviations (n - 1).
   void finish();
 

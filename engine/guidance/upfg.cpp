@@ -157,18 +157,20 @@ Steering cycle(const Stages& stages, const Target& target, double t, const Vecto
   const Burns b = time_to_go(stages, vgo.norm());
   if (!b.ok) return out;
   const double tgo = b.tgo[static_cast<std::size_t>(b.n - 1)];
+  out.tgo = tgo;
+  out.stages_used = b.n;
+  out.over_capacity = b.over_capacity;
+  // What a valid cycle carries to the next.
+  auto remember = [&](const Vector3d& vgo_now) { m.t = t, m.tgo = tgo, m.r = r, m.v = v, m.vgo = vgo_now; };
   if (m.frozen || (m.tgo > 0 && tgo < target.freeze_tgo)) {
     // Terminal phase: hold the steering, count down t_go from the velocity still to be gained.
     m.frozen = true;
     out.lambda = m.lambda;
     out.lambda_dot = m.lambda_dot;
     out.t_lambda = m.t_lambda;
-    out.tgo = tgo;
     out.vgo = vgo;
-    out.stages_used = b.n;
-    out.over_capacity = b.over_capacity;
     out.valid = std::isfinite(tgo);
-    m.t = t, m.tgo = tgo, m.r = r, m.v = v, m.vgo = vgo;
+    remember(vgo);
     return out;
   }
   // (3) thrust integrals
@@ -208,18 +210,11 @@ Steering cycle(const Stages& stages, const Target& target, double t, const Vecto
   out.lambda = lambda;
   out.lambda_dot = lambda_dot;
   out.t_lambda = t + in.j / in.l;
-  out.tgo = tgo;
   out.vgo = vgo;
-  out.stages_used = b.n;
-  out.over_capacity = b.over_capacity;
   out.valid = c2.converged && std::isfinite(tgo) && finite(lambda_dot) && finite(vgo) && finite(rd) &&
               std::isfinite(denominator) && denominator != 0;
   if (!out.valid) return out;
-  m.t = t;
-  m.tgo = tgo;
-  m.r = r;
-  m.v = v;
-  m.vgo = vgo;
+  remember(vgo);
   m.rd = rd;
   m.rgrav = rgrav;
   m.rbias = rbias;

@@ -67,8 +67,8 @@ struct Memory {
   Eigen::Vector3d rgrav = Eigen::Vector3d::Zero();     ///< m, gravity's share of the position
   Eigen::Vector3d rbias = Eigen::Vector3d::Zero();     ///< m
   bool frozen = false;                                 ///< in the terminal phase (Target::freeze_tgo)
-  Eigen::Vector3d lambda = Eigen::Vector3d::UnitX();   ///< the held steering
-  Eigen::Vector3d lambda_dot = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lambda = Eigen::Vector3d::UnitX();   ///< the steering law of the last full cycle,
+  Eigen::Vector3d lambda_dot = Eigen::Vector3d::Zero();  ///< held in the terminal phase
   double t_lambda = 0;
 };
 

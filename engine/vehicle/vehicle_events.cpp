@@ -8,12 +8,6 @@
 #include "mission/two_body.hpp"
 
 namespace fp::vehicle {
-namespace {
-
-Eigen::Matrix3d c_ib(const dynamics::Environment& env, const VehicleState& x) {
-  return (frames::dcm_from_quaternion(x.segment<4>(dynamics::idx::quaternion)) * env.c_vi).transpose();
-}
-}  // namespace
 
 Orbit osculating_orbit(const Eigen::Vector3d& r, const Eigen::Vector3d& v, double gm, double req) {
   const Eigen::Vector3d h = r.cross(v);

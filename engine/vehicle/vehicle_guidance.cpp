@@ -21,8 +21,7 @@ std::string at_time(const char* what, double t) {
 guidance::Stages VehicleEvents::guidance_stages(double t, const VehicleState& x) const {
   const VehicleModel& m = *model_;
   guidance::Stages st;
-  const auto tanks = propellant_states(m, *mode_, x, t);
-  double mass = mode_->stack.evaluate(std::span<const mass::PropellantState>(tanks.data(), mode_->stack.tank_count())).mass;
+  double mass = stack_mass(m, *mode_, x, t).mass;
   std::array<bool, kMaxElements> dropped{};
   auto drop = [&](std::size_t e) {
     if (!dropped[e] && mode_->attached[e]) mass -= element_dry_mass_[e], dropped[e] = true;
@@ -123,8 +122,7 @@ bool VehicleEvents::guidance_step(double t, VehicleState& x) {
   // The first command blends from the attitude the vehicle holds; later ones from the last law.
   if (first) {
     mode_->previous_steering = guidance::Steering{};
-    mode_->previous_steering.lambda = frames::dcm_from_quaternion(x.segment<4>(dynamics::idx::quaternion)).row(0).transpose();
-    mode_->previous_steering.lambda = system_->environment().c_vi.transpose() * mode_->previous_steering.lambda;
+    mode_->previous_steering.lambda = c_ib(system_->environment(), x).col(0);  // the body X axis now
   } else {
     mode_->previous_steering = mode_->steering;
   }
@@ -147,12 +145,8 @@ void VehicleEvents::guided_cutoff(double t, VehicleState& x) {
   timeline_.push_back({"guidance cutoff", t, x});
   const PoweredGuidance& g = model_->upfg;
   if (g.shutdown_impulse > 0) {
-    const auto tanks = propellant_states(*model_, *mode_, x, t);
-    const double mass =
-        mode_->stack.evaluate(std::span<const mass::PropellantState>(tanks.data(), mode_->stack.tank_count())).mass;
-    const Eigen::Matrix3d cbi = frames::dcm_from_quaternion(x.segment<4>(dynamics::idx::quaternion)) *
-                                system_->environment().c_vi;  // C_BV C_VI
-    x.segment<3>(dynamics::idx::velocity) += cbi.transpose().col(0) * (g.shutdown_impulse / mass);  // along body X
+    const double mass = stack_mass(*model_, *mode_, x, t).mass;
+    x.segment<3>(dynamics::idx::velocity) += c_ib(system_->environment(), x).col(0) * (g.shutdown_impulse / mass);  // along body X
   }
   for (std::size_t k = 0; k < model_->motors.size(); ++k) cut_off(k, t, x);
   // The vehicle is on its target: no later burn.

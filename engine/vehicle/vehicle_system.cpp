@@ -25,6 +25,15 @@ std::array<mass::PropellantState, kMaxTanks> propellant_states(const VehicleMode
   return tanks;
 }
 
+mass::MassState stack_mass(const VehicleModel& model, const VehicleMode& mode, const VehicleState& x, double t) {
+  const auto tanks = propellant_states(model, mode, x, t);
+  return mode.stack.evaluate(std::span<const mass::PropellantState>(tanks.data(), mode.stack.tank_count()));
+}
+
+Eigen::Matrix3d c_ib(const dynamics::Environment& env, const VehicleState& x) {
+  return (frames::dcm_from_quaternion(x.segment<4>(dynamics::idx::quaternion)) * env.c_vi).transpose();
+}
+
 void VehicleSystem::operator()(const VehicleState& x, VehicleState& dxdt, double t) const {
   evaluate(x, t, dxdt, nullptr);
 }
@@ -47,7 +56,7 @@ void VehicleSystem::evaluate(const VehicleState& x, double t, VehicleState& dxdt
                              VehicleDiagnostics* diag) const {
   const VehicleModel& model = *model_;
   const VehicleMode& mode = *mode_;
-  const auto tanks = propellant_states(model, mode, x, t);
+  const auto tanks = propellant_states(model, mode, x, t);  // their rates are the state's derivatives too
   const mass::MassState ms =
       mode.stack.evaluate(std::span<const mass::PropellantState>(tanks.data(), mode.stack.tank_count()));
   const dynamics::FlightConditions fc = dynamics::flight_conditions(*env_, t, x);

@@ -52,4 +52,10 @@ std::array<mass::PropellantState, kMaxTanks> propellant_states(const VehicleMode
                                                                const VehicleMode& mode,
                                                                const VehicleState& x, double t);
 
+/// Mass properties of the attached stack for state x at time t (its tanks' propellant states).
+mass::MassState stack_mass(const VehicleModel& model, const VehicleMode& mode, const VehicleState& x, double t);
+
+/// C_IB, body to inertial, of state x (its attitude is held relative to the launch frame V).
+Eigen::Matrix3d c_ib(const dynamics::Environment& env, const VehicleState& x);
+
 }  // namespace fp::vehicle

@@ -16,17 +16,23 @@ using Kind = vehicle::Failure::Kind;
 
 namespace {
 
-test::Launch with_failure(const vehicle::Failure& f) {
-  static const test::Launch base = test::load_launch("delta2-ascent.yaml");
+/// `base` with failure `f`; `unlimited`: without the structural limit and the flight
+/// termination system, which end most failed flights early (they are tested on their own).
+test::Launch launch_with(const test::Launch& base, const vehicle::Failure& f, bool unlimited) {
   test::Launch l = base;
   vehicle::VehicleModel m = *base.model;
   m.failure = f;
-  // Each mode's own physics: the structural limit and the flight termination system, which end
-  // most failed flights early, are tested on their own below.
-  m.structural_q_alpha_limit = vehicle::kNever;
-  m.fts_rate_limit = vehicle::kNever;
+  if (unlimited) {
+    m.structural_q_alpha_limit = vehicle::kNever;
+    m.fts_rate_limit = vehicle::kNever;
+  }
   l.model = std::make_shared<const vehicle::VehicleModel>(m);
   return l;
+}
+
+test::Launch with_failure(const vehicle::Failure& f) {
+  static const test::Launch base = test::load_launch("delta2-ascent.yaml");
+  return launch_with(base, f, true);
 }
 
 const vehicle::VehicleSample& sample_at(const vehicle::VehicleRunResult& r, double t) {
@@ -178,11 +184,7 @@ namespace {
 
 test::Launch guided_with_failure(const vehicle::Failure& f) {
   static const test::Launch base = test::load_launch("delta2-guided.yaml");
-  test::Launch l = base;
-  vehicle::VehicleModel m = *base.model;
-  m.failure = f;
-  l.model = std::make_shared<const vehicle::VehicleModel>(m);
-  return l;
+  return launch_with(base, f, false);
 }
 
 }  // namespace

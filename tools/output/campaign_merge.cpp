@@ -179,12 +179,9 @@ MergeSummary merge_campaigns(const std::string& out, const std::vector<std::stri
         const std::vector<std::string> kind = read_strings(g, "failure_kind");
         std::size_t rows = 0, cols = 0;
         const std::vector<double> orbit = read_matrix(g, "orbit", rows, cols);
-        for (std::size_t i = 0; i < kind.size() && cols == 3 && i < rows; ++i) {
-          scenarios::RunRecord r;
-          if (kind[i] != vehicle::to_string(vehicle::Failure::Kind::none)) r.failure.kind = vehicle::Failure::Kind::breakup;
-          r.orbit = {orbit[3 * i], orbit[3 * i + 1], orbit[3 * i + 2] * std::numbers::pi / 180};
-          stats.add(r);
-        }
+        for (std::size_t i = 0; i < kind.size() && cols == 3 && i < rows; ++i)
+          if (kind[i] == vehicle::to_string(vehicle::Failure::Kind::none))
+            stats.add_nominal({orbit[3 * i], orbit[3 * i + 1], orbit[3 * i + 2] * std::numbers::pi / 180});
       }
     }
     stats.finish();
