@@ -2,10 +2,15 @@
 
 #include <unistd.h>
 
+#include <boost/crc.hpp>
+
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
@@ -18,15 +23,16 @@ std::string clean(std::string s) {
   return s.empty() ? "-" : s;
 }
 
+constexpr const char* kHeaderTag = "FPJ2";  // the format with a CRC-32C per record
+
 void put(std::ostringstream& o, double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.17g", v);
   o << '\t' << b;
 }
 
-}  // namespace
-
-std::string journal_line(const RunRecord& r) {
+/// The record without its check: everything up to and including "E".
+std::string record_body(const RunRecord& r) {
   std::ostringstream o;
   o << "R\t" << r.run << '\t' << r.mode << '\t' << clean(r.mode_name) << '\t' << static_cast<int>(r.failure.kind) << '\t'
     << static_cast<int>(r.status) << '\t' << clean(r.end) << '\t' << clean(r.reason);
@@ -46,19 +52,65 @@ std::string journal_line(const RunRecord& r) {
                      im.flight_path_angle, im.mass, im.kinetic_energy, im.ballistic_coefficient, im.area})
       put(o, v);
   }
-  o << "\tE\n";
+  o << "\tE";
   return o.str();
 }
 
-bool parse_journal_line(const std::string& line, RunRecord& r) {
-  if (line.size() < 4 || line.compare(line.size() - 3, 3, "\tE\n") != 0) return false;
-  std::istringstream in(line.substr(0, line.size() - 1));
+/// The check at the end of a line ("...\tE\t%08x\n"), or false if there is none or it fails.
+bool verified(const std::string& line, std::uint32_t& check) {
+  constexpr std::size_t tail = 10;  // '\t', 8 hex digits, '\n'
+  if (line.size() < tail + 3 || line.back() != '\n' || line[line.size() - tail] != '\t') return false;
+  const std::size_t body = line.size() - tail;
+  if (line.compare(body - 2, 2, "\tE") != 0) return false;
+  std::uint32_t v = 0;
+  for (std::size_t i = body + 1; i < line.size() - 1; ++i) {
+    const char c = line[i];
+    const int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+    if (d < 0) return false;
+    v = v << 4 | static_cast<std::uint32_t>(d);
+  }
+  check = v;
+  return crc32c(std::string_view(line).substr(0, body)) == v;
+}
+
+}  // namespace
+
+std::uint32_t crc32c(std::string_view bytes) {
+  boost::crc_optimal<32, 0x1EDC6F41, 0xFFFFFFFF, 0xFFFFFFFF, true, true> crc;
+  crc.process_bytes(bytes.data(), bytes.size());
+  return crc.checksum();
+}
+
+std::string journal_line(const RunRecord& r) {
+  std::string body = record_body(r);
+  char check[16];
+  std::snprintf(check, sizeof check, "\t%08x\n", crc32c(body));
+  return body + check;
+}
+
+std::uint32_t journal_check(const RunRecord& r) {
+  const std::string body = record_body(r);
+  return crc32c(body);
+}
+
+namespace {
+
+/// parse_journal_line, giving the record's check too.
+bool parse_checked(const std::string& line, RunRecord& r, std::uint32_t& check) {
+  if (!verified(line, check)) return false;
+  std::istringstream in(line.substr(0, line.size() - 10));
   std::string tok;
   auto next = [&]() -> std::string& {
     if (!std::getline(in, tok, '\t')) throw std::runtime_error("torn");
     return tok;
   };
-  auto num = [&]() { return std::stod(next()); };
+  auto num = [&]() {  // strtod, not stod: a subnormal value is a value, not an error
+    const std::string& t = next();
+    char* e = nullptr;
+    const double v = std::strtod(t.c_str(), &e);
+    if (e == t.c_str() || *e != '\0') throw std::runtime_error("not a number");
+    return v;
+  };
   try {
     if (next() != "R") return false;
     r = RunRecord{};
@@ -106,42 +158,168 @@ bool parse_journal_line(const std::string& line, RunRecord& r) {
   }
 }
 
-std::map<std::uint64_t, std::uint64_t> index_journal(const std::string& path) {
-  std::map<std::uint64_t, std::uint64_t> out;
+}  // namespace
+
+bool parse_journal_line(const std::string& line, RunRecord& r) {
+  std::uint32_t check = 0;
+  return parse_checked(line, r, check);
+}
+
+namespace {
+
+constexpr std::size_t kMaxLine = 64u << 20;  // far above any record (a record with 10^5 impacts is ~30 MB)
+
+/// Reads up to and including the next '\n' into `line`; false at the end of the file. A last
+/// line without its newline is returned without it (a torn write); a line above kMaxLine is cut
+/// there (it cannot be a record, and holding it would be unbounded memory).
+bool next_line(std::istream& in, std::string& line) {
+  line.clear();
+  char c;
+  while (in.get(c)) {
+    if (line.size() < kMaxLine) line.push_back(c);
+    if (c == '\n') return true;
+  }
+  return !line.empty();
+}
+
+bool is_header(const std::string& line) { return line.rfind(std::string(kHeaderTag) + "\t", 0) == 0 || line.rfind("H\t", 0) == 0; }
+
+}  // namespace
+
+std::string JournalIndex::summary() const {
+  if (dropped() == 0 && repeated == 0) return {};
+  std::ostringstream o;
+  o << dropped() << (dropped() == 1 ? " record" : " records") << " dropped";
+  const char* sep = ": ";
+  auto part = [&](std::uint64_t n, const std::string& what) {
+    if (n == 0) return;
+    o << sep << n << ' ' << what;
+    sep = ", ";
+  };
+  part(failed_check, failed_check == 1 ? "fails its check (damaged or malformed)" : "fail their check (damaged or malformed)");
+  part(out_of_scope, "of a run outside the campaign or its shard");
+  if (!conflicting.empty()) {
+    o << sep << conflicting_records << " of " << conflicting.size() << (conflicting.size() == 1 ? " run" : " runs")
+      << " with differing records (run";
+    for (std::size_t i = 0; i < conflicting.size() && i < 8; ++i) o << ' ' << conflicting[i];
+    if (conflicting.size() > 8) o << " ...";
+    o << "; none kept)";
+    sep = ", ";
+  }
+  if (repeated > 0) o << (dropped() ? "; " : ": ") << repeated << " identical repeated " << (repeated == 1 ? "record" : "records") << " ignored";
+  return o.str();
+}
+
+JournalIndex index_journal(const std::string& path, const JournalScope& scope) {
+  JournalIndex out;
   std::ifstream in(path, std::ios::binary);
   if (!in) return out;
   std::string line;
   std::uint64_t offset = 0;
-  while (std::getline(in, line)) {
+  bool first = true;
+  std::map<std::uint64_t, std::uint64_t> conflicts;  // run -> its records
+  while (next_line(in, line)) {
     const std::uint64_t start = offset;
-    offset += line.size() + 1;
-    if (in.eof()) break;  // no newline: a torn last line
-    line += '\n';
+    offset += line.size();
+    if (line.back() != '\n') {
+      out.torn_tail = true;
+      break;
+    }
+    if (std::exchange(first, false) && is_header(line)) continue;
     RunRecord r;
-    if (parse_journal_line(line, r)) out[r.run] = start;
+    std::uint32_t check = 0;
+    if (!parse_checked(line, r, check)) {
+      ++out.failed_check;
+    } else if (!scope.contains(r.run)) {
+      ++out.out_of_scope;
+    } else if (auto c = conflicts.find(r.run); c != conflicts.end()) {
+      ++c->second;
+    } else if (auto [it, fresh] = out.records.emplace(r.run, JournalIndex::Entry{start, check}); !fresh) {
+      if (it->second.check == check) {
+        ++out.repeated;  // the same bytes (a CRC of the same record): harmless
+      } else {
+        conflicts.emplace(r.run, 2);
+        out.records.erase(it);
+      }
+    }
+  }
+  for (const auto& [run, n] : conflicts) {
+    out.conflicting.push_back(run);
+    out.conflicting_records += n;
   }
   return out;
 }
 
-void for_each_record(const std::string& path, const std::map<std::uint64_t, std::uint64_t>& index,
+void for_each_record(const std::string& path, const std::map<std::uint64_t, JournalIndex::Entry>& records,
                      const std::function<void(const RunRecord&)>& f) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot read the journal");
   std::string line;
-  for (const auto& [id, offset] : index) {
-    in.seekg(static_cast<std::streamoff>(offset));
+  for (const auto& [id, entry] : records) {
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(entry.offset));
     RunRecord r;
-    if (!std::getline(in, line) || !parse_journal_line(line + '\n', r) || r.run != id)
+    std::uint32_t check = 0;
+    if (!next_line(in, line) || !parse_checked(line, r, check) || check != entry.check || r.run != id)
       throw std::runtime_error(path + ": the journal changed while it was being read (run " + std::to_string(id) + ")");
     f(r);
   }
 }
 
-std::map<std::uint64_t, RunRecord> read_journal(const std::string& path) {
+std::map<std::uint64_t, RunRecord> read_journal(const std::string& path, const JournalScope& scope) {
   std::map<std::uint64_t, RunRecord> out;
-  const auto index = index_journal(path);  // empty if the journal does not exist
-  if (!index.empty()) for_each_record(path, index, [&](const RunRecord& r) { out[r.run] = r; });
+  const JournalIndex index = index_journal(path, scope);  // empty if the journal does not exist
+  for_each_record(path, index.records, [&](const RunRecord& r) { out[r.run] = r; });
   return out;
+}
+
+std::string journal_header(const std::string& campaign_key) { return std::string(kHeaderTag) + "\t" + campaign_key + "\n"; }
+
+void check_journal_header(const std::string& path, const std::string& campaign_key) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read the journal (" + std::strerror(errno) + ")");
+  std::string first;
+  next_line(in, first);
+  if (first == journal_header(campaign_key)) return;
+  if (first.rfind("H\t", 0) == 0)
+    throw std::runtime_error(path + " was written by an older footprint, without a check per record; it cannot be "
+                             "resumed safely: remove it (and the results file beside it) and run the campaign afresh");
+  throw std::runtime_error(path + " belongs to another campaign (different spec, mission, runs, seed or shard) or is "
+                           "not a footprint journal");
+}
+
+void compact_journal(const std::string& path, const JournalIndex& index, const std::string& rejected_path) {
+  std::set<std::uint64_t> keep;
+  for (const auto& [id, e] : index.records) keep.insert(e.offset);
+  const std::string temporary = path + ".compact";
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::FILE* out = std::fopen(temporary.c_str(), "wb");
+    std::FILE* rejected = std::fopen(rejected_path.c_str(), "ab");
+    if (!in || !out || !rejected) {
+      if (out) std::fclose(out);
+      if (rejected) std::fclose(rejected);
+      throw std::runtime_error(path + ": cannot compact the journal (" + std::strerror(errno) + ")");
+    }
+    std::string line;
+    std::uint64_t offset = 0;
+    bool ok = true;
+    for (bool first = true; next_line(in, line); first = false) {
+      const bool header = first && is_header(line);
+      std::FILE* to = header || keep.count(offset) ? out : rejected;
+      offset += line.size();
+      if (line.back() != '\n') break;  // a torn tail is neither kept nor worth keeping
+      ok = ok && std::fwrite(line.data(), 1, line.size(), to) == line.size();
+    }
+    ok = ok && std::fflush(out) == 0 && ::fsync(fileno(out)) == 0 && std::fflush(rejected) == 0;
+    ok = (std::fclose(rejected) == 0) && ok;
+    ok = (std::fclose(out) == 0) && ok;
+    if (!ok) {
+      std::filesystem::remove(temporary);
+      throw std::runtime_error(path + ": cannot compact the journal (" + std::strerror(errno) + "); it is unchanged");
+    }
+  }
+  std::filesystem::rename(temporary, path);
 }
 
 JournalWriter::JournalWriter(const std::string& path) : path_(path) {
@@ -172,7 +350,10 @@ JournalWriter::JournalWriter(const std::string& path) : path_(path) {
 
 JournalWriter::~JournalWriter() {
   if (file_) {
-    flush();
+    try {
+      flush();
+    } catch (const std::exception&) {  // the error was reported by the flush the caller made
+    }
     std::fclose(file_);
   }
 }
@@ -180,12 +361,14 @@ JournalWriter::~JournalWriter() {
 void JournalWriter::append(const RunRecord& r) {
   const std::string line = journal_line(r);
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size())
-    throw std::runtime_error(path_ + ": cannot write the journal");
+    throw std::runtime_error(path_ + ": cannot write the journal (" + std::strerror(errno) +
+                             "); the runs recorded before are kept, continue with --resume");
 }
 
 void JournalWriter::flush() {
-  std::fflush(file_);
-  ::fsync(fileno(file_));
+  if (std::fflush(file_) != 0 || ::fsync(fileno(file_)) != 0)
+    throw std::runtime_error(path_ + ": cannot write the journal (" + std::strerror(errno) +
+                             "); the runs recorded before are kept, continue with --resume");
 }
 
 }  // namespace fp::scenarios

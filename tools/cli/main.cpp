@@ -1,4 +1,6 @@
 /// footprint: the command-line tool. Subcommands: simulate, validate, gravity, run, replay, merge, allocate, analyze, export, report.
+#include <H5Cpp.h>
+
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -6,6 +8,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "output/h5_errors.hpp"
 
 namespace {
 
@@ -28,11 +31,29 @@ void usage(std::ostream& o) {
        "`footprint COMMAND --help` describes each command.\n";
 }
 
+/// Ends the program. After an HDF5 write failure (a full disk) HDF5 1.10 still holds the file
+/// it could not close and crashes closing it again at exit, so then the program leaves without
+/// the library's exit handlers, once its own output is flushed.
+int finish(int status) {
+  if (fp::output::hdf5_failures() > 0 && status != 0) {
+    std::cout.flush();
+    std::fflush(nullptr);
+    std::_Exit(status);
+  }
+  return status;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // HDF5's C++ destructors write their close failures to std::cerr, one line per dataset; they
+  // are counted instead (h5_errors.hpp), and the command reports the failure once.
+  std::ostream err(std::cerr.rdbuf());
+  std::cerr.rdbuf(nullptr);
+  std::cerr.setstate(std::ios::badbit);
+  fp::output::quiet_hdf5();
   if (argc < 2) {
-    usage(std::cerr);
+    usage(err);
     return 2;
   }
   const std::string cmd = argv[1];
@@ -42,21 +63,27 @@ int main(int argc, char** argv) {
       usage(std::cout);
       return 0;
     }
-    if (cmd == "simulate") return fp::cli::simulate(args);
-    if (cmd == "validate") return fp::cli::validate(args);
-    if (cmd == "gravity") return fp::cli::gravity(args);
-    if (cmd == "run") return fp::cli::run(args);
-    if (cmd == "replay") return fp::cli::replay(args);
-    if (cmd == "merge") return fp::cli::merge(args);
-    if (cmd == "allocate") return fp::cli::allocate(args);
-    if (cmd == "analyze") return fp::cli::analyze(args);
-    if (cmd == "export") return fp::cli::export_files(args);
-    if (cmd == "report") return fp::cli::report(args);
-    std::cerr << "footprint: unknown command '" << cmd << "'\n\n";
-    usage(std::cerr);
+    if (cmd == "simulate") return finish(fp::cli::simulate(args));
+    if (cmd == "validate") return finish(fp::cli::validate(args));
+    if (cmd == "gravity") return finish(fp::cli::gravity(args));
+    if (cmd == "run") return finish(fp::cli::run(args));
+    if (cmd == "replay") return finish(fp::cli::replay(args));
+    if (cmd == "merge") return finish(fp::cli::merge(args));
+    if (cmd == "allocate") return finish(fp::cli::allocate(args));
+    if (cmd == "analyze") return finish(fp::cli::analyze(args));
+    if (cmd == "export") return finish(fp::cli::export_files(args));
+    if (cmd == "report") return finish(fp::cli::report(args));
+    err << "footprint: unknown command '" << cmd << "'\n\n";
+    usage(err);
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "footprint " << cmd << ": error: " << e.what() << "\n";
-    return 1;
+    err << "footprint " << cmd << ": error: " << e.what() << std::endl;
+    return finish(1);
+  } catch (const H5::Exception& e) {  // a reader that let one through: still a message, not an abort
+    err << "footprint " << cmd << ": error: HDF5: " << e.getDetailMsg() << std::endl;
+    return finish(1);
+  } catch (...) {
+    err << "footprint " << cmd << ": error: unexpected failure" << std::endl;
+    return finish(1);
   }
 }

@@ -22,7 +22,9 @@ int merge(const std::vector<std::string>& args) {
   SafeOutput file(args[0], {args.begin() + 1, args.end()});
   const output::MergeSummary s = output::merge_campaigns(file.temporary(), {args.begin() + 1, args.end()});
   file.commit();
-  std::printf("%s: %zu runs, %zu impacts from %zu files\n", args[0].c_str(), s.runs, s.impacts, args.size() - 1);
+  for (const std::string& note : s.notes) std::fprintf(stderr, "note: %s\n", note.c_str());
+  std::printf("%s: %zu runs, %zu impacts from %zu files (%zu confirmed run by run against their journals)\n",
+              args[0].c_str(), s.runs, s.impacts, args.size() - 1, s.journals_confirmed);
   return 0;
 }
 

@@ -11,7 +11,10 @@
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "output/campaign_histories.hpp"
+#include "output/campaign_results_reader.hpp"
+#include "output/h5_errors.hpp"
 #include "output/h5_helpers.hpp"
+#include "output/journal_agreement.hpp"
 #include "output/vehicle_file.hpp"
 #include "vehicle/failure.hpp"
 
@@ -28,13 +31,15 @@ struct Recorded {
   std::vector<double> dispersed;
   std::vector<double> impact_time, impact_position;  ///< s; m, 3 per impact
   std::vector<double> impact_body;
+  output::JournalAgreement journal;  ///< the run's row against its journal record, if beside the file
 };
 
 Recorded read_recorded(const std::string& path, std::uint64_t run) {
-  H5::Exception::dontPrint();
+  output::quiet_hdf5();
   Recorded r;
   try {
     const H5::H5File f(path, H5F_ACC_RDONLY);
+    output::check_results_file(f, output::ResultsNeed::complete);
     r.runs = static_cast<std::uint64_t>(output::read_number_attribute(f.openGroup("/"), "runs"));
     const H5::Group spec = f.openGroup("/spec");
     r.campaign_yaml = output::read_string_attribute(spec, "campaign_yaml");
@@ -46,16 +51,18 @@ Recorded read_recorded(const std::string& path, std::uint64_t run) {
     std::size_t row = n;
     for (std::size_t i = 0; i < n; ++i)
       if (ids[i] == static_cast<double>(run)) row = i;
-    if (row == n) throw std::runtime_error(path + " holds no run " + std::to_string(run) + " (" + std::to_string(n) + " runs)");
+    if (row == n) throw std::runtime_error("it holds no run " + std::to_string(run) + " (" + std::to_string(n) + " runs)");
+    r.journal = output::confirm_journal(path, f, run);
     if (runs.nameExists("dispersed")) {
-      const std::vector<double> d = output::read_matrix(runs, "dispersed", n, c);
+      c = output::read_strings(runs, "dispersed_columns").size();
+      const std::vector<double> d = output::read_rows(runs, "dispersed", n, c);
       r.dispersed.assign(d.begin() + static_cast<long>(row * c), d.begin() + static_cast<long>((row + 1) * c));
     }
     const H5::Group im = f.openGroup("/impacts");
     const std::vector<double> irun = output::read_matrix(im, "run", n, c);
-    const std::vector<double> t = output::read_matrix(im, "time", n, c);
-    const std::vector<double> body = output::read_matrix(im, "body_id", n, c);
-    const std::vector<double> pos = output::read_matrix(im, "position_g", n, c);
+    const std::vector<double> t = output::read_rows(im, "time", n);
+    const std::vector<double> body = output::read_rows(im, "body_id", n);
+    const std::vector<double> pos = output::read_rows(im, "position_g", n, 3);
     for (std::size_t i = 0; i < n; ++i)
       if (irun[i] == static_cast<double>(run)) {
         r.impact_time.push_back(t[i]);
@@ -64,6 +71,9 @@ Recorded read_recorded(const std::string& path, std::uint64_t run) {
       }
   } catch (const H5::Exception& e) {
     throw std::runtime_error(path + " is not a campaign results file (" + e.getDetailMsg() + ")");
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    throw std::runtime_error(what.rfind(path, 0) == 0 ? what : path + ": " + what);
   }
   return r;
 }
@@ -88,7 +98,7 @@ std::string compare(const Recorded& rec, const scenarios::RunRecord& r) {
 
 void write_replay(const std::string& out, const scenarios::RunRecord& r, const scenarios::RunFlight& flight,
                   const config::CampaignSpec& spec, const std::string& results, const std::string& verdict) {
-  H5::Exception::dontPrint();
+  output::quiet_hdf5();
   try {
     H5::H5File f(out, H5F_ACC_TRUNC);
     output::write_flight_header(f, {spec.mission.mission.name, propagation::to_string(r.status), r.reason,
@@ -166,6 +176,7 @@ int replay(const std::vector<std::string>& args) {
     return 3;
   }
   std::printf("reproduced the recorded impacts and dispersions exactly\n");
+  if (rec.journal.compared) std::printf("the results file and its journal agree on this run (CRC-32C)\n");
   return 0;
 }
 

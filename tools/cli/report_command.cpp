@@ -29,6 +29,9 @@
 #include "cli/options.hpp"
 #include "config/launch_config.hpp"
 #include "mass/assembly.hpp"
+#include "output/analysis_file.hpp"
+#include "output/campaign_results_reader.hpp"
+#include "output/h5_errors.hpp"
 #include "output/h5_helpers.hpp"
 #include "output/vehicle_file.hpp"
 #include "output/version.hpp"
@@ -140,7 +143,7 @@ void write_element_mass(const std::string& path, const vehicle::VehicleModel& mo
         }
     }
   }
-  H5::Exception::dontPrint();
+  output::quiet_hdf5();
   H5::H5File f(path, H5F_ACC_RDWR);
   H5::Group g = f.createGroup("element_mass");
   output::write_attribute(g, "description",
@@ -206,6 +209,10 @@ int report(const std::vector<std::string>& args) {
   if (out.empty()) throw std::runtime_error("missing --out DIR");
   if (!fs::is_regular_file(results)) throw std::runtime_error("cannot open " + results);
   if (!analysis.empty() && !fs::is_regular_file(analysis)) throw std::runtime_error("cannot open " + analysis);
+  // Both inputs are read through the project's readers first, which check every table's shape
+  // and name the file and what is missing; the page is never made of a file they refuse.
+  output::read_campaign_results(results);
+  if (!analysis.empty()) output::read_analysis(analysis);
   fs::create_directories(out);
   const auto t0 = std::chrono::steady_clock::now();
   const auto seconds = [&] {

@@ -14,6 +14,7 @@
 #include "mission/iip.hpp"
 #include "output/campaign_file.hpp"
 #include "output/campaign_histories.hpp"
+#include "output/h5_errors.hpp"
 #include "scenarios/campaign_runner.hpp"
 #include "scenarios/journal_lock.hpp"
 
@@ -23,7 +24,11 @@ namespace fp::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_interrupt(int) { g_stop.store(true); }
+std::atomic<int> g_signal{0};
+extern "C" void on_interrupt(int sig) {
+  g_signal.store(sig);
+  g_stop.store(true);
+}
 
 /// FNV-1a of the campaign's identity: its spec text, the base mission text, runs and seed.
 std::string campaign_key(const std::string& spec, const std::string& mission, std::uint64_t runs, std::uint64_t seed,
@@ -43,8 +48,8 @@ std::string campaign_key(const std::string& spec, const std::string& mission, st
 /// The nominal trajectory with its IIP trace, and the whole flight of the selected runs, each
 /// re-flown from (seed, run) and checked against the record the campaign kept.
 void record_histories(const std::string& out, const config::RecordSpec& rs, const scenarios::CampaignContext& ctx,
-                      const std::string& journal, const std::map<std::uint64_t, std::uint64_t>& index) {
-  H5::Exception::dontPrint();
+                      const std::string& journal, const std::map<std::uint64_t, scenarios::JournalIndex::Entry>& index) {
+  output::quiet_hdf5();
   try {
     H5::H5File f(out, H5F_ACC_RDWR);
     if (rs.nominal) {
@@ -67,9 +72,9 @@ void record_histories(const std::string& out, const config::RecordSpec& rs, cons
       }
       output::write_nominal(f, flight, trace);
     }
-    std::map<std::uint64_t, std::uint64_t> selected;
-    for (const auto& [id, offset] : index)
-      if (rs.selected(id)) selected.emplace(id, offset);
+    std::map<std::uint64_t, scenarios::JournalIndex::Entry> selected;
+    for (const auto& [id, entry] : index)
+      if (rs.selected(id)) selected.emplace(id, entry);
     scenarios::for_each_record(journal, selected, [&](const scenarios::RunRecord& rec) {
       const std::uint64_t id = rec.run;
       scenarios::RunFlight flight;
@@ -163,26 +168,35 @@ int run(const std::vector<std::string>& args) {
     ro.shard_count = n;
   }
   check_output(out, {campaign, spec.mission_path});  // an input or a device is never replaced
+  // Built (and refused, e.g. too few runs for its strata) before anything is written.
+  const scenarios::CampaignContext ctx = campaign_context(spec);
   const std::string journal_path = out + ".journal";
   // One writer per journal, for the whole process: taken before the journal is looked at.
   const scenarios::JournalLock lock(out + ".lock");
   const std::string key = campaign_key(doc.text, spec.mission_document.text, spec.runs, spec.seed, ro.shard, ro.shard_count);
+  const scenarios::JournalScope scope{spec.runs, ro.shard, ro.shard_count};
   std::set<std::uint64_t> done;
   if (std::filesystem::exists(journal_path)) {
     if (!resume)
       throw std::runtime_error(journal_path + " exists: this campaign was started before; continue it with --resume "
                                "or remove the journal to start afresh");
-    std::ifstream in(journal_path);
-    std::string first;
-    std::getline(in, first);
-    if (first != "H\t" + key)
-      throw std::runtime_error(journal_path + " belongs to another campaign (different spec, mission, runs, seed or shard)");
-    for (const auto& [id, offset] : scenarios::index_journal(journal_path)) done.insert(id);
+    scenarios::check_journal_header(journal_path, key);
+    const scenarios::JournalIndex index = scenarios::index_journal(journal_path, scope);
+    // Dropped records are flown again; the journal is rewritten without them first, so that
+    // the new records are the only ones of their runs.
+    if (index.needs_compaction()) {
+      scenarios::compact_journal(journal_path, index, journal_path + ".rejected");
+      if (const std::string what = index.summary(); !what.empty())
+        std::fprintf(stderr, "%s: %s; their runs are flown again (the removed lines are kept in %s.rejected)\n",
+                     journal_path.c_str(), what.c_str(), journal_path.c_str());
+    }
+    for (const auto& [id, entry] : index.records) done.insert(id);
   } else {
-    std::ofstream(journal_path) << "H\t" << key << "\n";
+    std::ofstream header(journal_path);
+    header << scenarios::journal_header(key);
+    if (!header.flush()) throw std::runtime_error(journal_path + ": cannot write the journal");
   }
 
-  const scenarios::CampaignContext ctx = campaign_context(spec);
   if (!quiet) print_probability_model(ctx), std::fflush(stdout);
 
   std::signal(SIGINT, on_interrupt);
@@ -202,24 +216,35 @@ int run(const std::vector<std::string>& args) {
     summary = scenarios::run_campaign(ctx, ro, done, journal, g_stop, report);
   }
   if (!quiet) std::fprintf(stderr, "\n");
-  // The results file is written from the journal in run order, a block at a time.
-  const auto index = scenarios::index_journal(journal_path);
+  // The results file is written from the journal in run order, a block at a time; the journal
+  // is checked again, record by record, as it is read.
+  const scenarios::JournalIndex journal_index = scenarios::index_journal(journal_path, scope);
+  if (journal_index.dropped() > 0)
+    throw std::runtime_error(journal_path + " was damaged while the campaign ran (" + journal_index.summary() +
+                             "); no results file was written: continue with --resume to fly those runs again");
+  const auto& index = journal_index.records;
   output::CampaignHeader h{spec.name, doc.text, spec.mission_document.text, spec.mission_path,
                            spec.seed, spec.runs, ro.shard, ro.shard_count, spec.dispersions.columns(), ctx.strata, {}};
   for (const auto& m : spec.failures.modes) h.mode_names.push_back(m.name);
   // Written under a temporary name and renamed when complete: a results file is never half written.
   const std::string partial = out + ".partial";
+  const std::uint64_t hdf5_failures = output::hdf5_failures();
   scenarios::InsertionStats insertion;
-  output::write_campaign(partial, h, index.size(), [&](const std::function<void(const scenarios::RunRecord&)>& f) {
-    scenarios::for_each_record(journal_path, index, [&](const scenarios::RunRecord& r) {
-      insertion.add(r);
-      f(r);
+  try {
+    output::write_campaign(partial, h, index.size(), [&](const std::function<void(const scenarios::RunRecord&)>& f) {
+      scenarios::for_each_record(journal_path, index, [&](const scenarios::RunRecord& r) {
+        insertion.add(r);
+        f(r);
+      });
     });
-  });
-  insertion.finish();
-  output::write_insertion(partial, insertion);
-  record_histories(partial, spec.record, ctx, journal_path, index);
-  std::filesystem::rename(partial, out);
+    insertion.finish();
+    output::write_insertion(partial, insertion);
+    record_histories(partial, spec.record, ctx, journal_path, index);
+  } catch (const std::exception&) {
+    std::remove(partial.c_str());  // the journal holds every run: a --resume writes the file again
+    throw;
+  }
+  commit_file(partial, out, hdf5_failures);
   const double rate = summary.progress.elapsed > 0 ? summary.progress.done / summary.progress.elapsed : 0.0;
   std::printf("%s: %zu runs in the results (%llu flown now in %.1f s, %.1f runs/s, %.0f steps and %.0f RHS evaluations per run)\n",
               out.c_str(), index.size(), static_cast<unsigned long long>(summary.progress.done), summary.progress.elapsed,
@@ -235,8 +260,9 @@ int run(const std::vector<std::string>& args) {
     std::printf("\n");
   }
   if (summary.interrupted) {
-    std::printf("interrupted: the runs in flight were finished and kept; continue with --resume\n");
-    return 130;
+    std::printf("interrupted (%s): the runs in flight were finished and kept; continue with --resume\n",
+                g_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT");
+    return 128 + g_signal.load();  // the shell's convention for a command ended by a signal
   }
   return 0;
 }

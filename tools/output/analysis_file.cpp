@@ -9,6 +9,7 @@
 #include "output/analysis_tables.hpp"
 #include "output/analysis_columns.hpp"
 #include "output/h5_arrays.hpp"
+#include "output/h5_errors.hpp"
 #include "output/h5_helpers.hpp"
 #include "output/version.hpp"
 
@@ -125,7 +126,7 @@ void write_groups(H5::Group& g, const std::vector<GroupResult>& groups, const As
 }  // namespace
 
 void write_analysis(const std::string& path, const Assessment& a) {
-  H5::Exception::dontPrint();
+  output::quiet_hdf5();
   try {
     H5::H5File f(path, H5F_ACC_TRUNC);
     H5::Group root = f.openGroup("/");

@@ -5,6 +5,7 @@
 
 #include "output/analysis_file.hpp"
 #include "output/h5_arrays.hpp"
+#include "output/h5_errors.hpp"
 #include "output/h5_helpers.hpp"
 
 namespace fp::output {
@@ -152,7 +153,7 @@ void read_tables(const H5::H5File& f, Assessment& a) {
 }  // namespace
 
 Assessment read_analysis(const std::string& path) {
-  H5::Exception::dontPrint();
+  output::quiet_hdf5();
   Assessment a;
   try {
     const H5::H5File f(path, H5F_ACC_RDONLY);
@@ -180,6 +181,8 @@ Assessment read_analysis(const std::string& path) {
     a.settings.config_text = read_string_attribute(spec, "analysis_yaml");
     a.settings.config_file = read_string_attribute(spec, "analysis_file");
     read_tables(f, a);
+    const H5::Group grids = f.openGroup("/grids");  // the maps of the report, the contours of the export
+    for (const char* key : {"south", "west", "cell_size", "rows", "cols"}) read_number_attribute(grids, key);
     a.groups = read_groups(f.openGroup("/groups"), a.settings.sigma_levels, a.settings.fractions);
     std::vector<double> sigma, ship_fraction;
     a.ship_hazard = read_groups(f.openGroup("/ship_hazard"), sigma, ship_fraction);
@@ -223,7 +226,7 @@ Assessment read_analysis(const std::string& path) {
 }
 
 std::map<std::string, PilotStratum> read_pilot_strata(const std::string& path) {
-  H5::Exception::dontPrint();
+  output::quiet_hdf5();
   std::map<std::string, PilotStratum> out;
   try {
     const H5::H5File f(path, H5F_ACC_RDONLY);

@@ -5,9 +5,11 @@
 #include <stdexcept>
 
 #include "output/analysis_columns.hpp"
+#include "output/h5_errors.hpp"
 #include "output/h5_helpers.hpp"
 #include "output/h5_table.hpp"
 #include "output/version.hpp"
+#include "scenarios/journal.hpp"
 #include "vehicle/failure.hpp"
 
 namespace fp::output {
@@ -79,7 +81,7 @@ void write_strata(H5::H5File& f, const CampaignHeader& h) {
 
 void write_campaign(const std::string& path, const CampaignHeader& h, std::size_t run_count,
                     const RecordSource& records) {
-  H5::Exception::dontPrint();
+  output::quiet_hdf5();
   try {
     H5::H5File f(path, H5F_ACC_TRUNC);
     H5::Group root = f.openGroup("/");
@@ -121,6 +123,8 @@ void write_campaign(const std::string& path, const CampaignHeader& h, std::size_
                                            "osculating perigee and apogee altitude (above the equatorial radius) and "
                                            "inclination of a run that ends in orbit; NaN otherwise");
     const std::size_t stratum = runs.numeric("stratum", 1, "1", "row of /strata (-1: no probability model)");
+    const std::size_t check = runs.numeric("journal_check", 1, "1",
+                                           "CRC-32C of the run's journal record this row was written from");
     const std::size_t weight = runs.numeric(
         "weight", 1, "1", "probability per flight the run stands for: P(stratum) / runs of the stratum (1 / runs without a probability model)");
     const std::size_t k = h.dispersed_columns.size();
@@ -172,6 +176,7 @@ void write_campaign(const std::string& path, const CampaignHeader& h, std::size_
       runs.put(orbit, r.orbit[0]);
       runs.put(orbit, r.orbit[1]);
       runs.put(orbit, r.orbit[2] * kDeg);
+      runs.put(check, static_cast<double>(scenarios::journal_check(r)));
       const int st = stratified ? h.strata.stratum_of(r.run) : -1;
       runs.put(stratum, st);
       runs.put(weight, stratified ? h.strata.strata()[static_cast<std::size_t>(st)].weight() : 1.0 / static_cast<double>(h.runs));
@@ -210,7 +215,7 @@ void write_campaign(const std::string& path, const CampaignHeader& header,
 }
 
 void write_insertion(const std::string& path, const scenarios::InsertionStats& s) {
-  H5::Exception::dontPrint();
+  output::quiet_hdf5();
   try {
     H5::H5File f(path, H5F_ACC_RDWR);
     H5::Group g = f.createGroup("/insertion");

@@ -12,7 +12,7 @@
 ///                start, end, probability, cumulative, hazard_rate
 ///   /runs        run, mode, mode_name, failure_kind, failure_time, thrust_fraction,
 ///                hardover_azimuth, rate_impulse, status, end, reason, steps, rhs_evaluations,
-///                wall_time, stratum, weight; dispersed (runs x columns) and dispersed_columns if the campaign
+///                wall_time, journal_check (CRC-32C of the journal record), stratum, weight; dispersed (runs x columns) and dispersed_columns if the campaign
 ///                disperses anything
 ///   /impacts     run, body, body_id, body_name, time, latitude, longitude, position_g, speed,
 ///                flight_path_angle, mass, kinetic_energy, ballistic_coefficient, area

@@ -8,10 +8,14 @@
 #include <numbers>
 #include <numeric>
 #include <stdexcept>
+#include <tuple>
 
 #include "output/campaign_file.hpp"
+#include "output/campaign_results_reader.hpp"
 #include "output/h5_arrays.hpp"
+#include "output/h5_errors.hpp"
 #include "output/h5_helpers.hpp"
+#include "output/journal_agreement.hpp"
 
 namespace fp::output {
 namespace {
@@ -89,7 +93,7 @@ void copy_object(const H5::Group& from, const std::string& name, H5::Group& to) 
 
 MergeSummary merge_campaigns(const std::string& out, const std::vector<std::string>& paths) {
   if (paths.empty()) throw std::runtime_error("merge: no shard files given");
-  H5::Exception::dontPrint();
+  output::quiet_hdf5();
   std::vector<Shard> shards;
   try {
     for (const auto& p : paths) {
@@ -99,11 +103,25 @@ MergeSummary merge_campaigns(const std::string& out, const std::vector<std::stri
       std::size_t r = 0, c = 0;
       s.runs = read_matrix(s.file->openGroup("/runs"), "run", r, c);
       s.impact_runs = read_matrix(s.file->openGroup("/impacts"), "run", r, c);
+      check_results_file(*s.file, ResultsNeed::complete);
       shards.push_back(std::move(s));
     }
   } catch (const H5::Exception& e) {
-    throw std::runtime_error("merge: " + (shards.size() < paths.size() ? paths[shards.size()] : out) +
-                             " is not a campaign results file (" + e.getDetailMsg() + ")");
+    throw std::runtime_error("merge: " + paths[shards.size()] + " is not a campaign results file (" + e.getDetailMsg() + ")");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("merge: " + paths[shards.size()] + ": " + e.what());
+  }
+  // The same columns in every shard.
+  for (const char* group : {"/runs", "/impacts"}) {
+    const std::vector<std::string> first = members(shards[0].file->openGroup(group));
+    for (std::size_t i = 1; i < shards.size(); ++i) {
+      const std::vector<std::string> these = members(shards[i].file->openGroup(group));
+      for (const auto& [a, b, who] : {std::tuple{&first, &these, i}, std::tuple{&these, &first, std::size_t{0}}})
+        for (const std::string& name : *a)
+          if (std::find(b->begin(), b->end(), name) == b->end())
+            throw std::runtime_error("merge: " + paths[who] + " lacks " + group + "/" + name + ", which " +
+                                     paths[who == 0 ? i : 0] + " has");
+    }
   }
   // Same campaign: the same specification text, base mission, seed and size.
   const H5::Group spec0 = shards[0].file->openGroup("/spec");
@@ -126,6 +144,20 @@ MergeSummary merge_campaigns(const std::string& out, const std::vector<std::stri
         throw std::runtime_error("merge: run " + std::to_string(static_cast<long long>(id)) + " is in both " +
                                  paths[it->second] + " and " + paths[i]);
   MergeSummary summary;
+  for (const auto& s : shards) {
+    JournalAgreement a;
+    try {
+      a = confirm_journal(s.path, *s.file);
+    } catch (const H5::Exception& e) {
+      throw std::runtime_error("merge: " + s.path + " is not a campaign results file (" + e.getDetailMsg() + ")");
+    }
+    if (!a.journal_found) summary.notes.push_back(s.path + ": no journal beside it, not compared");
+    else if (!a.checks_recorded) summary.notes.push_back(s.path + ": written without per-run checks, not compared with its journal");
+    else ++summary.journals_confirmed;
+    if (a.journal_only > 0)
+      summary.notes.push_back(s.path + ": its journal holds " + std::to_string(a.journal_only) +
+                              " runs more than the file (a resume not finished: footprint run --resume writes them)");
+  }
   try {
     H5::H5File f(out, H5F_ACC_TRUNC);
     H5::Group root = f.openGroup("/");

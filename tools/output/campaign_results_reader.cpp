@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "output/h5_errors.hpp"
 #include "output/h5_helpers.hpp"
 
 namespace fp::output {
@@ -11,29 +12,76 @@ namespace {
 
 constexpr double kRad = std::numbers::pi / 180.0;
 
-std::vector<double> column(const H5::Group& g, const std::string& name, std::size_t rows) {
-  std::size_t n = 0, c = 0;
-  std::vector<double> v = read_matrix(g, name, n, c);
-  if (n != rows || c != 1)
-    throw std::runtime_error(name + " has " + std::to_string(n) + " x " + std::to_string(c) + " values, expected " +
-                             std::to_string(rows));
-  return v;
-}
+std::vector<double> column(const H5::Group& g, const std::string& name, std::size_t rows) { return read_rows(g, name, rows); }
 
 std::vector<std::string> strings(const H5::Group& g, const std::string& name, std::size_t rows) {
-  std::vector<std::string> v = read_strings(g, name);
-  if (v.size() != rows) throw std::runtime_error(name + " has " + std::to_string(v.size()) + " rows, expected " + std::to_string(rows));
-  return v;
+  return read_string_rows(g, name, rows);
+}
+
+/// Rows of a table column (its first dimension), refusing what is not a 1-D or 2-D dataset.
+std::size_t rows_of(const H5::Group& g, const std::string& name) {
+  if (!g.nameExists(name)) throw std::runtime_error(g.getObjName() + "/" + name + " is missing");
+  const H5::DataSpace space = g.openDataSet(name).getSpace();
+  const int rank = space.getSimpleExtentNdims();
+  if (rank < 1 || rank > 2) throw std::runtime_error(g.getObjName() + "/" + name + " is not a table column");
+  hsize_t dims[2] = {0, 0};
+  space.getSimpleExtentDims(dims);
+  return dims[0];
+}
+
+void check_columns(const H5::Group& g, std::initializer_list<const char*> required) {
+  const std::size_t rows = rows_of(g, "run");
+  for (const char* name : required)
+    if (const std::size_t n = rows_of(g, name); n != rows)
+      throw std::runtime_error(g.getObjName() + "/" + name + " has " + std::to_string(n) + " rows, " + g.getObjName() +
+                               "/run " + std::to_string(rows));
+  for (hsize_t i = 0; i < g.getNumObjs(); ++i)  // the optional ones too (dispersed, journal_check)
+    if (const std::string name = g.getObjnameByIdx(i); name != "dispersed_columns")
+      if (const std::size_t n = rows_of(g, name); n != rows)
+        throw std::runtime_error(g.getObjName() + "/" + name + " has " + std::to_string(n) + " rows, " + g.getObjName() +
+                                 "/run " + std::to_string(rows));
 }
 
 }  // namespace
 
+void check_results_file(const H5::H5File& f, ResultsNeed need) {
+  const bool all = need == ResultsNeed::complete;
+  const H5::Group root = f.openGroup("/");
+  for (const char* a : {"seed", "runs"}) read_number_attribute(root, a);
+  read_string_attribute(root, "campaign_name");
+  if (all) {
+    for (const char* a : {"shard", "shard_count"}) read_number_attribute(root, a);
+    read_string_attribute(root, "software_version");
+  }
+  const H5::Group spec = f.openGroup("/spec");
+  for (const char* a : {"campaign_yaml", "mission_yaml", "mission_path"}) read_string_attribute(spec, a);
+  // The columns read_campaign_results reads, then the rest of what campaign_file.cpp writes.
+  if (all)
+    check_columns(f.openGroup("/runs"), {"mode", "mode_name", "failure_kind", "failure_time", "end", "thrust_fraction",
+                                         "hardover_azimuth", "rate_impulse", "status", "reason", "steps",
+                                         "rhs_evaluations", "wall_time", "orbit", "stratum", "weight"});
+  else
+    check_columns(f.openGroup("/runs"), {"mode", "mode_name", "failure_kind", "failure_time", "end"});
+  if (all)
+    check_columns(f.openGroup("/impacts"), {"body", "body_id", "body_name", "time", "latitude", "longitude", "mass",
+                                            "kinetic_energy", "area", "position_g", "speed", "flight_path_angle",
+                                            "ballistic_coefficient"});
+  else
+    check_columns(f.openGroup("/impacts"),
+                  {"body", "body_id", "body_name", "time", "latitude", "longitude", "mass", "kinetic_energy", "area"});
+  const H5::Group runs = f.openGroup("/runs");
+  if (runs.nameExists("dispersed") != runs.nameExists("dispersed_columns"))
+    throw std::runtime_error("/runs/dispersed and /runs/dispersed_columns come together");
+  if (runs.nameExists("dispersed")) read_rows(runs, "dispersed", rows_of(runs, "run"), read_strings(runs, "dispersed_columns").size());
+}
+
 assessment::CampaignResults read_campaign_results(const std::string& path) {
-  H5::Exception::dontPrint();
+  output::quiet_hdf5();
   assessment::CampaignResults r;
   r.source_file = path;
   try {
     const H5::H5File f(path, H5F_ACC_RDONLY);
+    check_results_file(f, ResultsNeed::read);
     const H5::Group root = f.openGroup("/");
     r.campaign_name = read_string_attribute(root, "campaign_name");
     r.software_version = root.attrExists("software_version") ? read_string_attribute(root, "software_version") : "";

@@ -44,6 +44,23 @@ std::vector<double> read_matrix(const H5::Group& g, const std::string& name, std
   return out;
 }
 
+std::vector<double> read_rows(const H5::Group& g, const std::string& name, std::size_t rows, std::size_t cols) {
+  std::size_t n = 0, c = 0;
+  std::vector<double> v = read_matrix(g, name, n, c);
+  if (n != rows || c != cols)
+    throw std::runtime_error(g.getObjName() + "/" + name + " has " + std::to_string(n) + " x " + std::to_string(c) +
+                             " values, the table " + std::to_string(rows) + " x " + std::to_string(cols));
+  return v;
+}
+
+std::vector<std::string> read_string_rows(const H5::Group& g, const std::string& name, std::size_t rows) {
+  std::vector<std::string> v = read_strings(g, name);
+  if (v.size() != rows)
+    throw std::runtime_error(g.getObjName() + "/" + name + " has " + std::to_string(v.size()) + " rows, the table " +
+                             std::to_string(rows));
+  return v;
+}
+
 std::vector<std::string> read_strings(const H5::Group& g, const std::string& name) {
   const H5::DataSet d = g.openDataSet(name);
   hsize_t n = 0;
@@ -96,6 +113,7 @@ void write_matrix(H5::Group& g, const std::string& name, const std::vector<doubl
     props.setChunk(cols == 1 ? 1 : 2, chunk);
     props.setShuffle();
     props.setDeflate(4);
+    props.setFletcher32();  // a damaged chunk is an error on reading, not wrong numbers
   }
   H5::DataSet d = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space, props);
   if (rows > 0) d.write(data.data(), H5::PredType::NATIVE_DOUBLE);

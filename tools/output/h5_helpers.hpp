@@ -30,6 +30,10 @@ void write_attribute(H5::H5Object& o, const std::string& name, double value);
 /// Reading back (H5::Exception on a missing or mistyped object).
 std::vector<double> read_matrix(const H5::Group& g, const std::string& name, std::size_t& rows, std::size_t& cols);
 std::vector<std::string> read_strings(const H5::Group& g, const std::string& name);
+/// A column of a table: exactly `rows` rows of `cols` values, else std::runtime_error naming
+/// the dataset and both shapes (a reader never indexes past a short column).
+std::vector<double> read_rows(const H5::Group& g, const std::string& name, std::size_t rows, std::size_t cols = 1);
+std::vector<std::string> read_string_rows(const H5::Group& g, const std::string& name, std::size_t rows);
 std::string read_string_attribute(const H5::H5Object& o, const std::string& name);
 double read_number_attribute(const H5::H5Object& o, const std::string& name);
 

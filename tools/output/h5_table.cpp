@@ -15,6 +15,8 @@ H5::DataSet create(H5::Group& g, const std::string& name, const H5::DataType& ty
   props.setChunk(rank, chunk);
   props.setShuffle();
   props.setDeflate(4);
+  // A damaged chunk is an error on reading, not wrong numbers (HDF5 checksums fixed-size data only).
+  if (type.getClass() != H5T_STRING) props.setFletcher32();
   return g.createDataSet(name, type, H5::DataSpace(rank, dims, max), props);
 }
 

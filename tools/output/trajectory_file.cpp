@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "mission/derived.hpp"
+#include "output/h5_errors.hpp"
 #include "output/h5_helpers.hpp"
 #include "time/epoch.hpp"
 
@@ -90,7 +91,7 @@ void write_events(H5::Group& g, const mission::Simulation& sim, const mission::R
 void write_trajectory(const std::string& path, const mission::Simulation& sim,
                       const mission::RunResult& run, const std::string& mission_name,
                       const std::string& config_text, const std::string& overrides) {
-  H5::Exception::dontPrint();
+  output::quiet_hdf5();
   try {
     H5::H5File f(path, H5F_ACC_TRUNC);
     write_flight_header(f, {mission_name, propagation::to_string(run.status), run.reason, config_text, overrides,

@@ -3,6 +3,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "output/h5_errors.hpp"
 #include "output/h5_helpers.hpp"
 
 namespace fp::output {
@@ -142,7 +143,7 @@ void write_body_history(H5::Group& b, const dynamics::Environment& env, const mi
 void write_launch(const std::string& path, const dynamics::Environment& env,
                   const vehicle::VehicleRunResult& run, const std::string& mission_name,
                   const std::string& config_text, const std::string& overrides) {
-  H5::Exception::dontPrint();
+  output::quiet_hdf5();
   try {
     H5::H5File f(path, H5F_ACC_TRUNC);
     write_flight_header(f, {mission_name, propagation::to_string(run.status), run.reason, config_text, overrides,

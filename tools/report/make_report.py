@@ -862,15 +862,18 @@ def build(args) -> Path:
     out = Path(args.out)
     figs = out / "figures"
     figs.mkdir(parents=True, exist_ok=True)
-    r = read_results(args.results)
+    # A file that cannot be read is an error, never a page that quietly leaves it out.
+    try:
+        r = read_results(args.results)
+    except Exception as e:  # noqa: BLE001
+        raise SystemExit(f"make_report: {args.results} is not a readable campaign results file ({type(e).__name__}: {e})")
     a = None
     page = Page()
     if args.analysis:
         try:
             a = read_analysis(args.analysis)
         except Exception as e:  # noqa: BLE001
-            page.problems.append(f"analysis file {args.analysis}: {e}")
-            a = None
+            raise SystemExit(f"make_report: {args.analysis} is not a readable footprint analysis file ({type(e).__name__}: {e})")
     runs_done = int(r.runs_done) if math.isfinite(r.runs_done) else len(r.runs.get("run", []))
     runs_planned = int(r.runs_planned) if math.isfinite(r.runs_planned) else runs_done
     n_imp = len(r.impacts["latitude"])
@@ -897,8 +900,6 @@ def build(args) -> Path:
                  "has the impacts, ranges, counts and histories, but no sigma ellipses, containment contours, "
                  "impact probabilities or casualty expectation. Run <code>footprint analyze</code> and give "
                  "<code>--analysis</code> for those.</p>")
-    if page.problems:
-        pass
 
     # --- maps
     page.h2("maps", "Where things land: footprint maps")
