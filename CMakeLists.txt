@@ -11,9 +11,20 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 
+# ccache speeds rebuilds when it is installed; FOOTPRINT_CCACHE=OFF, or a launcher given on the
+# command line (-DCMAKE_CXX_COMPILER_LAUNCHER=..., empty for none), takes precedence.
+option(FOOTPRINT_CCACHE "use ccache as the compiler launcher when it is installed" ON)
 find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
+if(FOOTPRINT_CCACHE AND CCACHE_PROGRAM AND NOT DEFINED CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# tools/check-sanitizers.sh builds with -DFOOTPRINT_SANITIZE=ON: AddressSanitizer and
+# UndefinedBehaviorSanitizer, every undefined-behaviour report an error.
+option(FOOTPRINT_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(FOOTPRINT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED CONFIG)

@@ -94,7 +94,11 @@ int main(int argc, char** argv) {
   const analysis::PopulationGrid population = analysis::load_esri_ascii(argv[1]);
   assessment::Settings s;
   s.window_edges = {0, 64, 120, 263, 700};
-  s.population = assessment::PopulationSource{argv[1], "esri_ascii", true, 0};
+  assessment::PopulationSource source;
+  source.file = argv[1];
+  source.format = "esri_ascii";
+  source.synthetic = true;
+  s.population = source;
   s.risk_points = {{"a", {28.61 * kRad, -80.81 * kRad}}, {"b", {28.32 * kRad, -80.61 * kRad}},
                    {"c", {28.41 * kRad, -80.62 * kRad}}, {"d", {28.54 * kRad, -81.38 * kRad}}};
   s.destruct_lines = {{"north", "", {{29 * kRad, -80 * kRad}, {30 * kRad, -70 * kRad}}},

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <set>
 #include <utility>
@@ -56,9 +57,11 @@ std::string record_body(const RunRecord& r) {
   return o.str();
 }
 
+constexpr std::size_t kCheckTail = 10;  // what follows "E": '\t', 8 hex digits, '\n'
+
 /// The check at the end of a line ("...\tE\t%08x\n"), or false if there is none or it fails.
 bool verified(const std::string& line, std::uint32_t& check) {
-  constexpr std::size_t tail = 10;  // '\t', 8 hex digits, '\n'
+  constexpr std::size_t tail = kCheckTail;
   if (line.size() < tail + 3 || line.back() != '\n' || line[line.size() - tail] != '\t') return false;
   const std::size_t body = line.size() - tail;
   if (line.compare(body - 2, 2, "\tE") != 0) return false;
@@ -98,7 +101,7 @@ namespace {
 /// parse_journal_line, giving the record's check too.
 bool parse_checked(const std::string& line, RunRecord& r, std::uint32_t& check) {
   if (!verified(line, check)) return false;
-  std::istringstream in(line.substr(0, line.size() - 10));
+  std::istringstream in(line.substr(0, line.size() - kCheckTail));
   std::string tok;
   auto next = [&]() -> std::string& {
     if (!std::getline(in, tok, '\t')) throw std::runtime_error("torn");
@@ -169,18 +172,33 @@ namespace {
 
 constexpr std::size_t kMaxLine = 64u << 20;  // far above any record (a record with 10^5 impacts is ~30 MB)
 
-/// Reads up to and including the next '\n' into `line`; false at the end of the file. A last
-/// line without its newline is returned without it (a torn write); a line above kMaxLine is cut
-/// there (it cannot be a record, and holding it would be unbounded memory).
-bool next_line(std::istream& in, std::string& line) {
+/// What next_line read: `bytes` from the file (0 at its end), whether the line ended in '\n'
+/// (a last line without it is a torn write), and whether it was longer than kMaxLine.
+struct LineRead {
+  std::uint64_t bytes = 0;
+  bool complete = false, overlong = false;
+};
+
+/// Reads up to and including the next '\n'. Only the first kMaxLine bytes are kept in `line`: a
+/// longer line cannot be a record, and holding it would be unbounded memory.
+LineRead next_line(std::istream& in, std::string& line) {
   line.clear();
+  LineRead r;
   char c;
   while (in.get(c)) {
+    ++r.bytes;
+    if (c == '\n') {
+      r.complete = true;
+      if (!r.overlong) line.push_back(c);
+      break;
+    }
     if (line.size() < kMaxLine) line.push_back(c);
-    if (c == '\n') return true;
+    else r.overlong = true;
   }
-  return !line.empty();
+  return r;
 }
+
+using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
 
 bool is_header(const std::string& line) { return line.rfind(std::string(kHeaderTag) + "\t", 0) == 0 || line.rfind("H\t", 0) == 0; }
 
@@ -189,6 +207,10 @@ bool is_header(const std::string& line) { return line.rfind(std::string(kHeaderT
 std::string JournalIndex::summary() const {
   if (dropped() == 0 && repeated == 0) return {};
   std::ostringstream o;
+  if (dropped() == 0) {
+    o << repeated << " identical repeated " << (repeated == 1 ? "record" : "records") << " removed";
+    return o.str();
+  }
   o << dropped() << (dropped() == 1 ? " record" : " records") << " dropped";
   const char* sep = ": ";
   auto part = [&](std::uint64_t n, const std::string& what) {
@@ -206,7 +228,7 @@ std::string JournalIndex::summary() const {
     o << "; none kept)";
     sep = ", ";
   }
-  if (repeated > 0) o << (dropped() ? "; " : ": ") << repeated << " identical repeated " << (repeated == 1 ? "record" : "records") << " ignored";
+  if (repeated > 0) o << "; " << repeated << " identical repeated " << (repeated == 1 ? "record" : "records") << " removed";
   return o.str();
 }
 
@@ -218,17 +240,18 @@ JournalIndex index_journal(const std::string& path, const JournalScope& scope) {
   std::uint64_t offset = 0;
   bool first = true;
   std::map<std::uint64_t, std::uint64_t> conflicts;  // run -> its records
-  while (next_line(in, line)) {
+  std::map<std::uint64_t, std::uint64_t> copies;     // run -> identical repeats of its record so far
+  for (LineRead lr; (lr = next_line(in, line)).bytes > 0;) {
     const std::uint64_t start = offset;
-    offset += line.size();
-    if (line.back() != '\n') {
+    offset += lr.bytes;
+    if (!lr.complete) {
       out.torn_tail = true;
       break;
     }
     if (std::exchange(first, false) && is_header(line)) continue;
     RunRecord r;
     std::uint32_t check = 0;
-    if (!parse_checked(line, r, check)) {
+    if (lr.overlong || !parse_checked(line, r, check)) {
       ++out.failed_check;
     } else if (!scope.contains(r.run)) {
       ++out.out_of_scope;
@@ -236,13 +259,16 @@ JournalIndex index_journal(const std::string& path, const JournalScope& scope) {
       ++c->second;
     } else if (auto [it, fresh] = out.records.emplace(r.run, JournalIndex::Entry{start, check}); !fresh) {
       if (it->second.check == check) {
-        ++out.repeated;  // the same bytes (a CRC of the same record): harmless
+        ++copies[r.run];  // the same bytes (a CRC of the same record): harmless
       } else {
-        conflicts.emplace(r.run, 2);
+        const auto c = copies.find(r.run);  // its repeats are records of a conflicting run now
+        conflicts.emplace(r.run, 2 + (c == copies.end() ? 0 : c->second));
+        if (c != copies.end()) copies.erase(c);
         out.records.erase(it);
       }
     }
   }
+  for (const auto& [run, n] : copies) out.repeated += n;
   for (const auto& [run, n] : conflicts) {
     out.conflicting.push_back(run);
     out.conflicting_records += n;
@@ -260,7 +286,8 @@ void for_each_record(const std::string& path, const std::map<std::uint64_t, Jour
     in.seekg(static_cast<std::streamoff>(entry.offset));
     RunRecord r;
     std::uint32_t check = 0;
-    if (!next_line(in, line) || !parse_checked(line, r, check) || check != entry.check || r.run != id)
+    const LineRead lr = next_line(in, line);
+    if (!lr.complete || lr.overlong || !parse_checked(line, r, check) || check != entry.check || r.run != id)
       throw std::runtime_error(path + ": the journal changed while it was being read (run " + std::to_string(id) + ")");
     f(r);
   }
@@ -292,34 +319,35 @@ void compact_journal(const std::string& path, const JournalIndex& index, const s
   std::set<std::uint64_t> keep;
   for (const auto& [id, e] : index.records) keep.insert(e.offset);
   const std::string temporary = path + ".compact";
+  std::filesystem::remove(temporary);  // a leftover (or a link planted there) is not written through
+  const auto fail = [&](const std::string& what, int err) {
+    std::filesystem::remove(temporary);
+    throw std::runtime_error(path + ": cannot compact the journal (" + what + ": " + std::strerror(err) + "); it is unchanged");
+  };
   {
     std::ifstream in(path, std::ios::binary);
-    std::FILE* out = std::fopen(temporary.c_str(), "wb");
-    std::FILE* rejected = std::fopen(rejected_path.c_str(), "ab");
-    if (!in || !out || !rejected) {
-      if (out) std::fclose(out);
-      if (rejected) std::fclose(rejected);
-      throw std::runtime_error(path + ": cannot compact the journal (" + std::strerror(errno) + ")");
-    }
+    if (!in) fail("reading it", errno);
+    File out(std::fopen(temporary.c_str(), "wb"), &std::fclose);
+    if (!out) fail(temporary, errno);
+    File rejected(std::fopen(rejected_path.c_str(), "ab"), &std::fclose);
+    if (!rejected) fail(rejected_path, errno);
     std::string line;
     std::uint64_t offset = 0;
-    bool ok = true;
-    for (bool first = true; next_line(in, line); first = false) {
-      const bool header = first && is_header(line);
-      std::FILE* to = header || keep.count(offset) ? out : rejected;
-      offset += line.size();
-      if (line.back() != '\n') break;  // a torn tail is neither kept nor worth keeping
-      ok = ok && std::fwrite(line.data(), 1, line.size(), to) == line.size();
+    bool first = true;
+    for (LineRead lr; (lr = next_line(in, line)).bytes > 0; first = false) {
+      if (!lr.complete) break;  // a torn tail is neither kept nor worth keeping
+      std::FILE* to = (first && is_header(line)) || keep.count(offset) ? out.get() : rejected.get();
+      offset += lr.bytes;
+      if (lr.overlong) line += '\n';  // kept aside cut to kMaxLine
+      if (std::fwrite(line.data(), 1, line.size(), to) != line.size()) fail(to == out.get() ? temporary : rejected_path, errno);
     }
-    ok = ok && std::fflush(out) == 0 && ::fsync(fileno(out)) == 0 && std::fflush(rejected) == 0;
-    ok = (std::fclose(rejected) == 0) && ok;
-    ok = (std::fclose(out) == 0) && ok;
-    if (!ok) {
-      std::filesystem::remove(temporary);
-      throw std::runtime_error(path + ": cannot compact the journal (" + std::strerror(errno) + "); it is unchanged");
-    }
+    if (std::fflush(out.get()) != 0 || ::fsync(fileno(out.get())) != 0) fail(temporary, errno);
+    if (std::fflush(rejected.get()) != 0) fail(rejected_path, errno);
+    if (std::fclose(out.release()) != 0) fail(temporary, errno);
   }
-  std::filesystem::rename(temporary, path);
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) fail("renaming " + temporary, ec.value());
 }
 
 JournalWriter::JournalWriter(const std::string& path) : path_(path) {

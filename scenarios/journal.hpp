@@ -38,7 +38,7 @@ struct JournalScope {
 };
 
 /// Where each accepted record starts (byte offset) and its check, by run id, with what was
-/// dropped and why. Small (24 bytes a run), so a campaign of any size is read in flat memory.
+/// dropped and why: a map node a run (about 64 bytes; 64 MB for 10^6 runs), the records stay on disk.
 struct JournalIndex {
   struct Entry {
     std::uint64_t offset = 0;

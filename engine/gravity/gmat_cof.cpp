@@ -47,7 +47,8 @@ Coefficients parse_gmat_cof(const std::string& path, std::string_view text, int 
       if (have_header) throw CoefficientFileError(path, at, "expected a single POTFIELD record");
       double gm = 0.0;
       double radius = 0.0;
-      if (!parse_int(columns(line, kHeadDegreeFirst, kIntWidth), file_degree) || file_degree < 0) {
+      if (!parse_int(columns(line, kHeadDegreeFirst, kIntWidth), file_degree) || file_degree < 0 ||
+          file_degree > kMaxFileDegree) {
         throw CoefficientFileError(path, at, "expected the POTFIELD degree in columns 9-11");
       }
       if (!parse_int(columns(line, kHeadOrderFirst, kIntWidth), file_order) || file_order < 0 ||

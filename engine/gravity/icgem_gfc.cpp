@@ -38,8 +38,8 @@ bool read_header(LineCursor& lines, const std::string& path, Header& h) {
       }
       h.have_radius = true;
     } else if (keyword == "max_degree") {
-      if (!parse_int(value, h.max_degree) || h.max_degree < 0) {
-        throw CoefficientFileError(path, at, "expected a non-negative integer max_degree");
+      if (!parse_int(value, h.max_degree) || h.max_degree < 0 || h.max_degree > kMaxFileDegree) {
+        throw CoefficientFileError(path, at, "expected an integer max_degree in [0, " + std::to_string(kMaxFileDegree) + "]");
       }
       h.max_degree_line = at;
     } else if (keyword == "norm") {

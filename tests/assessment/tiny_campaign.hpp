@@ -99,7 +99,11 @@ inline assessment::Settings tiny_settings() {
   s.probability_scale = 0.5;
   s.window_edges = {0, 60, 120};
   s.casualty_areas = {{"strap_on", 10.0}, {"panel", 2.0}};
-  s.population = assessment::PopulationSource{"uniform", "esri_ascii", true, 0};
+  assessment::PopulationSource population;
+  population.file = "uniform";
+  population.format = "esri_ascii";
+  population.synthetic = true;
+  s.population = population;
   s.destruct_lines = {{"meridian_75w", "illustrative", {{27 * tiny_deg, -75 * tiny_deg}, {30 * tiny_deg, -75 * tiny_deg}}},
                       {"far", "", {{10 * tiny_deg, 10 * tiny_deg}, {11 * tiny_deg, 10 * tiny_deg}}}};
   s.risk_points = {{"on the strap-ons", {28.5205 * tiny_deg, -80.0305 * tiny_deg}}, {"far away", {0, 0}}};

@@ -100,6 +100,9 @@ check "gravity --order -1 is refused" "! $fp gravity --model builtin --degree 4 
 check "merge --bogus is an unknown option, not an output" "! $fp merge --bogus $tmp/full.h5 2> $tmp/err.txt && grep -q 'unknown option' $tmp/err.txt && [ ! -e ./--bogus ]"
 check "a gravity file that is a device is refused before reading" "! timeout 5 $fp gravity --model /dev/zero --degree 2 < /dev/null 2> $tmp/err.txt && grep -q 'not a regular file' $tmp/err.txt"
 check "a config that is a device is refused before reading" "! timeout 5 $fp simulate /dev/zero 2> $tmp/err.txt && grep -q 'not a regular file' $tmp/err.txt"
+/usr/bin/python3 -c "import sys; open(sys.argv[1], 'w').write('body: {mass: [' + ','.join(['1'] * 25_000_000) + ']}\\n')" $tmp/list.yaml
+check "a 50 MB one-line YAML list is refused at once, by its size" "! timeout 5 $fp validate $tmp/list.yaml 2> $tmp/err.txt && grep -q 'list.yaml: larger than 1 MiB: not a config file' $tmp/err.txt"
+rm -f $tmp/list.yaml
 printf 'campaign: {mission: /dev/urandom, runs: 1}\n' > $tmp/devcamp.yaml
 check "a campaign whose mission is a device is refused" "! timeout 5 $fp run $tmp/devcamp.yaml --out $tmp/dev.h5 --quiet 2> $tmp/err.txt && grep -q 'not a regular file' $tmp/err.txt"
 # Inputs are never destroyed: an output naming an input or a device is refused.

@@ -213,6 +213,12 @@ TEST_CASE(".gfc errors name the file and line", "[gravity][io]") {
   const std::string odd = write_temp("odd.gfc", tiny_gfc("fully_normalized", "xyz   3  1  1e-7  0.0\n"));
   CHECK_THROWS_WITH(g::read_icgem_gfc(odd), Contains(odd + ":19:") && Contains("gfc"));
 
+  // A header claiming a degree no file within the size limit can hold is refused, not allocated.
+  std::string huge_text = tiny_gfc();
+  huge_text.replace(huge_text.find("max_degree             3"), 24, "max_degree     100000000");
+  const std::string huge = write_temp("huge.gfc", huge_text);
+  CHECK_THROWS_WITH(g::read_icgem_gfc(huge), Contains(huge + ":6:") && Contains("max_degree in [0, 2700]"));
+
   const std::string deg1 = write_temp("deg1.gfc", tiny_gfc("fully_normalized", "gfc   1  1  1e-9  0.0\n"));
   CHECK_THROWS_WITH(g::read_icgem_gfc(deg1), Contains(deg1 + ":19:") && Contains("degree-1"));
 }

@@ -1,24 +1,9 @@
 // A guidance cycle allocates nothing (it runs inside the integration of thousands of runs):
-// counted with a replaced global operator new in this test executable.
+// counted with the replaced global operator new family of tests/support/allocation_counter.cpp.
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "../support/allocation_counter.hpp"
 #include "guidance/upfg.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 TEST_CASE("a guidance cycle allocates nothing", "[guidance][upfg]") {
   fp::guidance::Stages st;
@@ -30,10 +15,10 @@ TEST_CASE("a guidance cycle allocates nothing", "[guidance][upfg]") {
   const Eigen::Vector3d r(6518137, 0, 0), v(700, 4700, 2600);
   fp::guidance::Memory m;
   int iterations = 0;
-  const long before = g_allocations.load();
+  const long before = fpt::allocation_count();
   auto steer = fp::guidance::converge(st, t, 0, r, v, 3.986004418e14, m, 0.01, 20, iterations);
   steer = fp::guidance::cycle(st, t, 1, r + v, v, 3.986004418e14, m);
-  const long after = g_allocations.load();
+  const long after = fpt::allocation_count();
   CHECK(steer.valid);
   CHECK(after == before);
 }

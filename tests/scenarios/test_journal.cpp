@@ -188,7 +188,7 @@ TEST_CASE("a torn last line is not a dropped record; a journal changed between i
   const std::string changed = write("changed", lines(20));
   const auto before = scenarios::index_journal(changed, {20, 0, 1});
   auto ls2 = lines(20);
-  ls2[1 + 4] = flip_digit_after(ls2[1 + 4], "\t104\t");  // run 4's step count, same length
+  ls2[1 + 4] = flip_digit_after(ls2[1 + 4], "\t104\t");  // the first digit after run 4's step count: its dispersed count
   write("changed", ls2);
   CHECK_THROWS_WITH(scenarios::for_each_record(changed, before.records, [](const scenarios::RunRecord&) {}),
                     Catch::Contains("changed while it was being read (run 4)"));
@@ -200,4 +200,36 @@ TEST_CASE("headers: the campaign's key, another campaign, the format without che
   CHECK_THROWS_WITH(scenarios::check_journal_header(path, "fedcba9876543210"), Catch::Contains("belongs to another campaign"));
   const std::string old = write("old", {"H\t0123456789abcdef\n"});
   CHECK_THROWS_WITH(scenarios::check_journal_header(old, "0123456789abcdef"), Catch::Contains("older footprint, without a check per record"));
+}
+
+TEST_CASE("a repeat of a record that then conflicts counts with the conflict, whatever the order") {
+  auto ls = lines(4);
+  scenarios::RunRecord other = record(2);
+  other.wall_time += 1.0;
+  ls.push_back(ls[1 + 2]);                      // A again
+  ls.push_back(scenarios::journal_line(other));  // then B
+  const auto index = scenarios::index_journal(write("aab", ls), {4, 0, 1});
+  CHECK(index.repeated == 0);
+  CHECK(index.conflicting_records == 3);
+  CHECK(index.records.count(2) == 0);
+  auto only_repeats = lines(4);
+  only_repeats.push_back(only_repeats[1 + 3]);
+  const auto r = scenarios::index_journal(write("repeat", only_repeats), {4, 0, 1});
+  CHECK(r.summary() == "1 identical repeated record removed");
+}
+
+TEST_CASE("a line longer than any record is a dropped record, and the records after it are read") {
+  auto ls = lines(6);
+  ls.insert(ls.begin() + 3, std::string(65u << 20, 'x') + "\n");  // after runs 0 and 1
+  const std::string path = write("long", ls);
+  const auto index = scenarios::index_journal(path, {6, 0, 1});
+  CHECK(index.failed_check == 1);
+  CHECK_FALSE(index.torn_tail);
+  CHECK(index.records.size() == 6);
+  const std::string rejected = temp("long.rejected");
+  std::filesystem::remove(rejected);
+  scenarios::compact_journal(path, index, rejected);
+  CHECK(scenarios::index_journal(path, {6, 0, 1}).records.size() == 6);
+  CHECK(std::filesystem::file_size(path) < 1u << 20);
+  CHECK(std::filesystem::file_size(rejected) == (64u << 20) + 1);  // kept aside, cut
 }

@@ -31,11 +31,12 @@ void usage(std::ostream& o) {
        "`footprint COMMAND --help` describes each command.\n";
 }
 
-/// Ends the program. After an HDF5 write failure (a full disk) HDF5 1.10 still holds the file
-/// it could not close and crashes closing it again at exit, so then the program leaves without
-/// the library's exit handlers, once its own output is flushed.
+/// Ends the program. After an HDF5 failure (a full disk) HDF5 1.10 may still hold a file it
+/// could not close and crash closing it again at exit, so then the program leaves without the
+/// library's exit handlers, once its own output is flushed (outputs are committed or removed by
+/// then: the command's stack has unwound).
 int finish(int status) {
-  if (fp::output::hdf5_failures() > 0 && status != 0) {
+  if (fp::output::hdf5_failures() > 0) {
     std::cout.flush();
     std::fflush(nullptr);
     std::_Exit(status);

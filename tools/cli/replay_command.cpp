@@ -71,7 +71,7 @@ Recorded read_recorded(const std::string& path, std::uint64_t run) {
       }
   } catch (const H5::Exception& e) {
     throw std::runtime_error(path + " is not a campaign results file (" + e.getDetailMsg() + ")");
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {  // a check's message, or an allocation a damaged header asked for
     const std::string what = e.what();
     throw std::runtime_error(what.rfind(path, 0) == 0 ? what : path + ": " + what);
   }

@@ -228,6 +228,9 @@ int report(const std::vector<std::string>& args) {
     } catch (const std::exception& e) {
       std::fprintf(stderr, "footprint report: warning: no thesis plots (%s)\n", e.what());
       thesis.clear();
+    } catch (const H5::Exception& e) {
+      std::fprintf(stderr, "footprint report: warning: no thesis plots (%s: %s)\n", thesis.c_str(), e.getDetailMsg().c_str());
+      thesis.clear();
     }
   }
 

@@ -185,10 +185,11 @@ int run(const std::vector<std::string>& args) {
     // Dropped records are flown again; the journal is rewritten without them first, so that
     // the new records are the only ones of their runs.
     if (index.needs_compaction()) {
+      check_output(journal_path + ".rejected", {campaign, spec.mission_path});
       scenarios::compact_journal(journal_path, index, journal_path + ".rejected");
-      if (const std::string what = index.summary(); !what.empty())
-        std::fprintf(stderr, "%s: %s; their runs are flown again (the removed lines are kept in %s.rejected)\n",
-                     journal_path.c_str(), what.c_str(), journal_path.c_str());
+      std::fprintf(stderr, "%s: %s%s (the removed lines are kept in %s.rejected)\n", journal_path.c_str(),
+                   index.summary().c_str(), index.dropped() > 0 ? "; their runs are flown again" : "",
+                   journal_path.c_str());
     }
     for (const auto& [id, entry] : index.records) done.insert(id);
   } else {
@@ -228,6 +229,7 @@ int run(const std::vector<std::string>& args) {
   for (const auto& m : spec.failures.modes) h.mode_names.push_back(m.name);
   // Written under a temporary name and renamed when complete: a results file is never half written.
   const std::string partial = out + ".partial";
+  std::filesystem::remove(partial);  // a leftover of a failed write (or a link planted there) is not written through
   const std::uint64_t hdf5_failures = output::hdf5_failures();
   scenarios::InsertionStats insertion;
   try {

@@ -199,6 +199,7 @@ void read_risk(MapReader m, assessment::Settings& s) {
 }  // namespace
 
 assessment::Settings parse_analysis_config(const std::string& text, const std::string& file, const std::string& dir) {
+  check_config_size(text, file);
   YAML::Node root;
   try {
     root = YAML::Load(text);

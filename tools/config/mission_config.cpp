@@ -204,6 +204,7 @@ propagation::Settings read_integrator(std::optional<MapReader> m, const propagat
 
 MapReader open_document(const std::string& text, const std::string& file, const std::string& dir,
                         const std::vector<std::string>& overrides, Document* document) {
+  check_config_size(text, file);
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -244,15 +245,18 @@ void read_common_sections(MapReader& m, mission::MissionSpec& spec, const std::s
   spec.max_time = m.number_or("max_time", spec.max_time, Range{0.0, 1e7, true, false});
 }
 
+void check_config_size(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxConfigBytes) throw ConfigError({file, 0, 0}, "", "larger than " + std::to_string(kMaxConfigBytes >> 20) + " MiB: not a config file");
+}
+
 std::string read_text(const std::string& path) {
   // Bounded before reading: a device (/dev/zero), a FIFO or a huge file is refused, not read.
-  constexpr std::uintmax_t max_bytes = 16u << 20;
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
     throw ConfigError({path, 0, 0}, "", "not a regular file (a config is a YAML text file)");
-  if (!ec && std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) > max_bytes)
-    throw ConfigError({path, 0, 0}, "", "larger than 16 MiB: not a config file");
+  if (!ec && std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) > kMaxConfigBytes)
+    throw ConfigError({path, 0, 0}, "", "larger than " + std::to_string(kMaxConfigBytes >> 20) + " MiB: not a config file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError({path, 0, 0}, "", "cannot open the config file (missing or unreadable)");
   std::ostringstream ss;

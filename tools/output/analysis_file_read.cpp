@@ -219,7 +219,7 @@ Assessment read_analysis(const std::string& path) {
     }
   } catch (const H5::Exception& e) {
     throw std::runtime_error(path + " is not a footprint analysis file (" + e.getDetailMsg() + ")");
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {  // a check's message, or an allocation a damaged header asked for
     throw std::runtime_error(path + " is not a footprint analysis file (" + e.what() + ")");
   }
   return a;
@@ -249,7 +249,7 @@ std::map<std::string, PilotStratum> read_pilot_strata(const std::string& path) {
     }
   } catch (const H5::Exception& e) {
     throw std::runtime_error(path + " is not a footprint analysis file (" + e.getDetailMsg() + ")");
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {  // a check's message, or an allocation a damaged header asked for
     throw std::runtime_error(path + ": " + e.what());
   }
   return out;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <numbers>
 #include <numeric>
+#include <set>
 #include <stdexcept>
 #include <tuple>
 
@@ -108,7 +109,7 @@ MergeSummary merge_campaigns(const std::string& out, const std::vector<std::stri
     }
   } catch (const H5::Exception& e) {
     throw std::runtime_error("merge: " + paths[shards.size()] + " is not a campaign results file (" + e.getDetailMsg() + ")");
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {  // a check's message, or an allocation a damaged header asked for
     throw std::runtime_error("merge: " + paths[shards.size()] + ": " + e.what());
   }
   // The same columns in every shard.
@@ -143,6 +144,25 @@ MergeSummary merge_campaigns(const std::string& out, const std::vector<std::stri
       if (const auto [it, fresh] = owner.emplace(id, i); !fresh)
         throw std::runtime_error("merge: run " + std::to_string(static_cast<long long>(id)) + " is in both " +
                                  paths[it->second] + " and " + paths[i]);
+  // Every shard of one split, each once: without one, the merged campaign would lack its runs.
+  const double count = read_number_attribute(root0, "shard_count");
+  std::set<double> present;
+  for (std::size_t i = 0; i < shards.size(); ++i) {
+    const H5::Group root = shards[i].file->openGroup("/");
+    if (read_number_attribute(root, "shard_count") != count)
+      throw std::runtime_error("merge: " + paths[i] + " is a shard of a split in " +
+                               std::to_string(static_cast<long long>(read_number_attribute(root, "shard_count"))) + ", " +
+                               paths[0] + " of one in " + std::to_string(static_cast<long long>(count)));
+    present.insert(read_number_attribute(root, "shard"));
+  }
+  if (count > 1 && present.size() != static_cast<std::size_t>(count)) {
+    std::string missing;
+    for (long long k = 0; k < static_cast<long long>(count) && missing.size() < 200; ++k)
+      if (!present.count(static_cast<double>(k))) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+    throw std::runtime_error("merge: the campaign was split in " + std::to_string(static_cast<long long>(count)) +
+                             " shards; shard " + missing + " missing (each shard once: footprint run --shard k/" +
+                             std::to_string(static_cast<long long>(count)) + ")");
+  }
   MergeSummary summary;
   for (const auto& s : shards) {
     JournalAgreement a;

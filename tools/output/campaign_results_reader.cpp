@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
 #include <stdexcept>
 
 #include "output/h5_errors.hpp"
@@ -30,12 +31,10 @@ std::size_t rows_of(const H5::Group& g, const std::string& name) {
 }
 
 void check_columns(const H5::Group& g, std::initializer_list<const char*> required) {
-  const std::size_t rows = rows_of(g, "run");
   for (const char* name : required)
-    if (const std::size_t n = rows_of(g, name); n != rows)
-      throw std::runtime_error(g.getObjName() + "/" + name + " has " + std::to_string(n) + " rows, " + g.getObjName() +
-                               "/run " + std::to_string(rows));
-  for (hsize_t i = 0; i < g.getNumObjs(); ++i)  // the optional ones too (dispersed, journal_check)
+    if (!g.nameExists(name)) throw std::runtime_error(g.getObjName() + "/" + name + " is missing");
+  const std::size_t rows = rows_of(g, "run");
+  for (hsize_t i = 0; i < g.getNumObjs(); ++i)  // the optional columns too (dispersed, journal_check)
     if (const std::string name = g.getObjnameByIdx(i); name != "dispersed_columns")
       if (const std::size_t n = rows_of(g, name); n != rows)
         throw std::runtime_error(g.getObjName() + "/" + name + " has " + std::to_string(n) + " rows, " + g.getObjName() +
@@ -70,9 +69,33 @@ void check_results_file(const H5::H5File& f, ResultsNeed need) {
     check_columns(f.openGroup("/impacts"),
                   {"body", "body_id", "body_name", "time", "latitude", "longitude", "mass", "kinetic_energy", "area"});
   const H5::Group runs = f.openGroup("/runs");
+  // Run ids: whole numbers below the campaign's runs, in the file's shard, each once.
+  const std::uint64_t planned = whole_number(read_number_attribute(root, "runs"), std::uint64_t{1} << 53, "the attribute runs");
+  std::uint64_t shard = 0, shard_count = 1;
+  if (root.attrExists("shard_count")) {
+    shard_count = whole_number(read_number_attribute(root, "shard_count"), std::uint64_t{1} << 32, "the attribute shard_count");
+    shard = whole_number(read_number_attribute(root, "shard"), std::max<std::uint64_t>(shard_count, 1), "the attribute shard");
+    if (shard_count == 0) throw std::runtime_error("the attribute shard_count is 0");
+  }
+  std::size_t n = 0, c = 0;
+  const std::vector<double> ids = read_matrix(runs, "run", n, c);
+  std::uint64_t previous = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const std::uint64_t id = whole_number(ids[i], planned, "/runs/run[" + std::to_string(i) + "]");
+    if (id % shard_count != shard)
+      throw std::runtime_error("/runs/run[" + std::to_string(i) + "] is run " + std::to_string(id) + ", not of shard " +
+                               std::to_string(shard) + "/" + std::to_string(shard_count));
+    if (i > 0 && id <= previous) throw std::runtime_error("/runs/run is not in increasing run order at row " + std::to_string(i));
+    previous = id;
+  }
   if (runs.nameExists("dispersed") != runs.nameExists("dispersed_columns"))
     throw std::runtime_error("/runs/dispersed and /runs/dispersed_columns come together");
   if (runs.nameExists("dispersed")) read_rows(runs, "dispersed", rows_of(runs, "run"), read_strings(runs, "dispersed_columns").size());
+  const std::set<double> known(ids.begin(), ids.end());
+  const std::vector<double> impact_runs = read_matrix(f.openGroup("/impacts"), "run", n, c);
+  for (std::size_t i = 0; i < impact_runs.size(); ++i)
+    if (!known.count(impact_runs[i]))
+      throw std::runtime_error("/impacts/run[" + std::to_string(i) + "] names a run that /runs does not hold");
 }
 
 assessment::CampaignResults read_campaign_results(const std::string& path) {
@@ -85,8 +108,8 @@ assessment::CampaignResults read_campaign_results(const std::string& path) {
     const H5::Group root = f.openGroup("/");
     r.campaign_name = read_string_attribute(root, "campaign_name");
     r.software_version = root.attrExists("software_version") ? read_string_attribute(root, "software_version") : "";
-    r.seed = static_cast<std::uint64_t>(read_number_attribute(root, "seed"));
-    r.runs_planned = static_cast<std::uint64_t>(read_number_attribute(root, "runs"));
+    r.seed = whole_number(read_number_attribute(root, "seed"), ~std::uint64_t{0}, "the attribute seed");
+    r.runs_planned = whole_number(read_number_attribute(root, "runs"), std::uint64_t{1} << 53, "the attribute runs");
     const H5::Group spec = f.openGroup("/spec");
     r.campaign_yaml = read_string_attribute(spec, "campaign_yaml");
     r.mission_yaml = read_string_attribute(spec, "mission_yaml");
@@ -103,8 +126,11 @@ assessment::CampaignResults read_campaign_results(const std::string& path) {
     const auto stratum = weighted ? column(runs, "stratum", n) : std::vector<double>(n, -1.0);
     const auto weight = weighted ? column(runs, "weight", n) : std::vector<double>(n, std::nan(""));
     for (std::size_t i = 0; i < n; ++i)
-      r.runs.push_back({static_cast<std::uint64_t>(id[i]), static_cast<int>(mode[i]), mode_name[i], kind[i], ftime[i], end[i],
-                        static_cast<int>(stratum[i]), weight[i]});
+      r.runs.push_back({static_cast<std::uint64_t>(id[i]),  // checked by check_results_file
+                        static_cast<int>(whole_number(mode[i], 1u << 20, "/runs/mode[" + std::to_string(i) + "]")),
+                        mode_name[i], kind[i], ftime[i], end[i],
+                        stratum[i] == -1.0 ? -1 : static_cast<int>(whole_number(stratum[i], 1u << 30, "/runs/stratum[" + std::to_string(i) + "]")),
+                        weight[i]});
     if (root.attrExists("probability_model")) r.probability_model = read_string_attribute(root, "probability_model");
     if (r.probability_model == "stratified") {
       r.pf = read_number_attribute(root, "pf");
@@ -119,7 +145,7 @@ assessment::CampaignResults read_campaign_results(const std::string& path) {
       for (std::size_t k = 0; k < ns; ++k) {
         if (!(prob[k] >= 0 && prob[k] <= 1)) throw std::runtime_error("/strata/probability[" + std::to_string(k) + "] is not a probability");
         r.strata.push_back({label[k], smode[k], sphase[k], phase[k] < 0, start[k], send[k], prob[k],
-                            static_cast<std::uint64_t>(sruns[k])});
+                            whole_number(sruns[k], std::uint64_t{1} << 53, "/strata/runs[" + std::to_string(k) + "]")});
       }
       for (const auto& run : r.runs)
         if (run.stratum < 0 || run.stratum >= static_cast<int>(ns))
@@ -139,7 +165,8 @@ assessment::CampaignResults read_campaign_results(const std::string& path) {
     const auto ke = column(im, "kinetic_energy", n);
     const auto area = column(im, "area", n);
     for (std::size_t i = 0; i < n; ++i)
-      r.impacts.push_back({static_cast<std::uint64_t>(irun[i]), body[i], static_cast<int>(body_id[i]), name[i], t[i],
+      r.impacts.push_back({static_cast<std::uint64_t>(irun[i]), body[i],  // run ids checked by check_results_file
+                           static_cast<int>(whole_number(body_id[i], 1u << 30, "/impacts/body_id[" + std::to_string(i) + "]")), name[i], t[i],
                            lat[i] * kRad, lon[i] * kRad, mass[i], ke[i], area[i]});
 
     if (f.nameExists("/nominal") && f.nameExists("/nominal/vehicle")) {
@@ -156,7 +183,7 @@ assessment::CampaignResults read_campaign_results(const std::string& path) {
     }
   } catch (const H5::Exception& e) {
     throw std::runtime_error(path + " is not a campaign results file (" + e.getDetailMsg() + ")");
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {  // a check's message, or an allocation a damaged header asked for
     throw std::runtime_error(path + ": " + e.what());
   }
   return r;

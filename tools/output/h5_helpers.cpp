@@ -1,6 +1,7 @@
 #include "output/h5_helpers.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "output/version.hpp"
@@ -35,13 +36,24 @@ std::vector<double> read_matrix(const H5::Group& g, const std::string& name, std
   const H5::DataSet d = g.openDataSet(name);
   const H5::DataSpace s = d.getSpace();
   hsize_t dims[2] = {0, 1};
-  if (s.getSimpleExtentNdims() > 2) throw std::runtime_error(name + ": expected a 1-D or 2-D dataset");
+  if (s.getSimpleExtentNdims() < 1 || s.getSimpleExtentNdims() > 2)
+    throw std::runtime_error(g.getObjName() + "/" + name + ": expected a 1-D or 2-D dataset");
   s.getSimpleExtentDims(dims);
   rows = dims[0];
   cols = s.getSimpleExtentNdims() == 2 ? dims[1] : 1;
+  // A damaged or crafted header may claim any size: 2^31 values (16 GiB) is beyond any table here.
+  if (cols != 0 && rows > (std::size_t{1} << 31) / cols)
+    throw std::runtime_error(g.getObjName() + "/" + name + ": " + std::to_string(rows) + " x " + std::to_string(cols) +
+                             " values is not a table of this program");
   std::vector<double> out(rows * cols);
   if (!out.empty()) d.read(out.data(), H5::PredType::NATIVE_DOUBLE);
   return out;
+}
+
+std::uint64_t whole_number(double v, std::uint64_t below, const std::string& what) {
+  if (!(v >= 0) || v != std::floor(v) || !(v < static_cast<double>(below)))
+    throw std::runtime_error(what + " is " + std::to_string(v) + ", expected a whole number in [0, " + std::to_string(below) + ")");
+  return static_cast<std::uint64_t>(v);
 }
 
 std::vector<double> read_rows(const H5::Group& g, const std::string& name, std::size_t rows, std::size_t cols) {
@@ -63,8 +75,11 @@ std::vector<std::string> read_string_rows(const H5::Group& g, const std::string&
 
 std::vector<std::string> read_strings(const H5::Group& g, const std::string& name) {
   const H5::DataSet d = g.openDataSet(name);
+  const H5::DataSpace space = d.getSpace();
+  if (space.getSimpleExtentNdims() != 1 || d.getTypeClass() != H5T_STRING)
+    throw std::runtime_error(g.getObjName() + "/" + name + ": expected a 1-D dataset of strings");
   hsize_t n = 0;
-  d.getSpace().getSimpleExtentDims(&n);
+  space.getSimpleExtentDims(&n);
   std::vector<char*> p(n, nullptr);
   const H5::StrType st(H5::PredType::C_S1, H5T_VARIABLE);
   if (n > 0) d.read(p.data(), st);

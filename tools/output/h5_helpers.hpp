@@ -3,6 +3,7 @@
 /// attributes. One thread owns a file (HDF5 1.10 is not thread-safe).
 #include <H5Cpp.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ void write_attribute(H5::H5Object& o, const std::string& name, double value);
 /// Reading back (H5::Exception on a missing or mistyped object).
 std::vector<double> read_matrix(const H5::Group& g, const std::string& name, std::size_t& rows, std::size_t& cols);
 std::vector<std::string> read_strings(const H5::Group& g, const std::string& name);
+/// `v` as a count or index: a whole number in [0, below), else std::runtime_error naming `what`
+/// (a cast of a NaN, negative or huge double from a file is undefined behaviour).
+std::uint64_t whole_number(double v, std::uint64_t below, const std::string& what);
 /// A column of a table: exactly `rows` rows of `cols` values, else std::runtime_error naming
 /// the dataset and both shapes (a reader never indexes past a short column).
 std::vector<double> read_rows(const H5::Group& g, const std::string& name, std::size_t rows, std::size_t cols = 1);

@@ -20,12 +20,11 @@ JournalAgreement confirm_journal(const std::string& results_path, const H5::H5Fi
   const std::vector<double> checks = read_matrix(runs, "journal_check", nc, c);
   if (nc != n) throw std::runtime_error(results_path + ": /runs/journal_check has " + std::to_string(nc) + " rows, /runs/run " + std::to_string(n));
   const H5::Group root = f.openGroup("/");
+  // The callers have run check_results_file: these attributes and the run ids are valid.
   scenarios::JournalScope scope;
   scope.runs = static_cast<std::uint64_t>(read_number_attribute(root, "runs"));
   scope.shard = static_cast<std::uint64_t>(read_number_attribute(root, "shard"));
   scope.shard_count = static_cast<std::uint64_t>(read_number_attribute(root, "shard_count"));
-  if (scope.shard_count == 0 || scope.shard >= scope.shard_count)
-    throw std::runtime_error(results_path + ": shard " + std::to_string(scope.shard) + " of " + std::to_string(scope.shard_count) + " is not a shard");
   const scenarios::JournalIndex index = scenarios::index_journal(journal, scope);
   std::uint64_t matched = 0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -18,7 +18,8 @@ struct JournalAgreement {
   std::uint64_t journal_only = 0;  ///< runs in the journal but not in the results (a resume not finished)
 };
 
-/// Compares every run of `f` (or only `run`) with its journal record. Throws std::runtime_error
+/// Compares every run of `f` (or only `run`) with its journal record; `f` has passed
+/// check_results_file(ResultsNeed::complete). Throws std::runtime_error
 /// naming both files on a run whose check differs or that the journal does not hold.
 JournalAgreement confirm_journal(const std::string& results_path, const H5::H5File& f,
                                  std::optional<std::uint64_t> run = std::nullopt);

@@ -10,6 +10,11 @@
 
 namespace fp::gravity::detail {
 
+/// The highest degree a coefficient file may declare: a complete model within the 256 MiB file
+/// limit stops near degree 2600 (EGM2008, degree 2190, is ~180 MB), and a header claiming more
+/// would only allocate (n + 1)^2 coefficients for records that cannot be there.
+constexpr int kMaxFileDegree = 2700;
+
 /// Whole content of `path`. \throws CoefficientFileError (line 0) if it cannot be read.
 std::string load_text(const std::string& path);
 

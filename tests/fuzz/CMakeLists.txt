@@ -1,0 +1,23 @@
+# The bounded mutation fuzzer (fuzz_inputs.cpp) over each reader of user files, a few seconds a
+# target; the seeds are the bundled configs and tests/fuzz/corpus. tools/check-sanitizers.sh runs
+# the same under AddressSanitizer and UBSan.
+add_executable(fuzz_inputs fuzz_inputs.cpp)
+target_link_libraries(fuzz_inputs PRIVATE fp_config fp_scenarios fp_gravity)
+set(FUZZ_EXECUTIONS 2000 CACHE STRING "mutated inputs per fuzz target in the test suite")
+set(C ${CMAKE_SOURCE_DIR}/configs)
+set(K ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+foreach(spec
+    "launch|${C}/ballistic-sounding.yaml|${C}/delta2-guided.yaml|${C}/delta2-thesis.yaml"
+    "campaign|${C}/campaign-delta2-failures.yaml|${C}/campaign-delta2-dispersions.yaml"
+    "analysis|${C}/analysis-delta2.yaml"
+    "gravity|${K}/gravity/jgm3-degree4.cof|${K}/gravity/tiny-degree3.gfc"
+    "journal|${K}/journal/delta2-failures-4runs.journal")
+  string(REPLACE "|" ";" parts "${spec}")
+  list(POP_FRONT parts target)
+  add_test(NAME fuzz_${target} COMMAND fuzz_inputs ${target} ${CMAKE_CURRENT_BINARY_DIR}/work_${target} ${C}
+           ${FUZZ_EXECUTIONS} ${parts})
+endforeach()
+# The driver finds a planted bug (a non-standard exception on some mutated inputs).
+add_test(NAME fuzz_selftest COMMAND fuzz_inputs selftest ${CMAKE_CURRENT_BINARY_DIR}/work_selftest ${C} 2000
+         ${K}/gravity/tiny-degree3.gfc)
+set_tests_properties(fuzz_selftest PROPERTIES WILL_FAIL TRUE)
