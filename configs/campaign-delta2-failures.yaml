@@ -12,6 +12,12 @@ campaign:
   # Looser than the single-trajectory config (rel 1e-9): 2.5x faster, the same orbit, dropped
   # stages within ~10 m after 2 500 km; tumbling re-entries are chaotic at any tolerance.
   integrator: {rel_tol: 1.0e-7, abs_tol: 1.0e-4}
+  # The dropped stages and the fragments need their impact point to metres, not the vehicle's
+  # millimetres: against a rel 1e-11 reference over 300 runs (tools/tolerance-study.sh, README)
+  # these settings miss by 0.7 m median, 3.2 m at the 99th percentile, 6.2 m at worst, and fly
+  # those bodies on 12.4k RHS evaluations a run instead of 27.8k at the vehicle's setting.
+  element_integrator: {rel_tol: 1.0e-5, abs_tol: 1.0e-2}
+  fragment_integrator: {rel_tol: 1.0e-5, abs_tol: 1.0e-2}
   # A suborbital coast (a flight short of orbit) takes longer than the ascent to land.
   max_time: 7200
   # Dispersions of every run (each drawn from the run's own streams; 1 sigma unless a range):

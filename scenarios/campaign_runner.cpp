@@ -40,6 +40,7 @@ RunnerSummary run_campaign(const CampaignContext& ctx, const RunnerOptions& opti
       ++s.progress.by_end[rec.end];
       s.steps += rec.steps;
       s.rhs_evaluations += rec.rhs_evaluations;
+      for (std::size_t k = 0; k < s.cost.size(); ++k) s.cost[k] += rec.cost[k];
     }
     journal.flush();
     s.progress.done += n;

@@ -31,6 +31,7 @@ struct RunnerSummary {
   Progress progress;
   bool interrupted = false;
   std::int64_t steps = 0, rhs_evaluations = 0;
+  CostAccounts cost{};  ///< per kind of body, over the runs flown
 };
 
 /// Flies every run of the shard that `done` does not hold.

@@ -44,7 +44,7 @@ CampaignContext campaign_context(const vehicle::LaunchSpec& mission) {
   CampaignContext c;
   c.mission = mission;
   c.launch = vehicle::prepare_launch(mission);
-  c.integrator = c.launch.flight.integrator;
+  c.integrator = c.element_integrator = c.fragment_integrator = c.launch.flight.integrator;
   return c;
 }
 
@@ -77,13 +77,20 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flig
     const dynamics::Environment& env = *launch->environment;
     vehicle::VehicleFlightSettings settings = launch->flight;
     settings.integrator = ctx.integrator;
+    settings.debris_integrator = ctx.element_integrator;
     if (ctx.max_time > 0.0) settings.max_time = ctx.max_time;
     settings.record_history = flight != nullptr;
     settings.sample_interval = sample_interval;
     if (flight) flight->environment = launch->environment;
     vehicle::VehicleRunResult local;
     vehicle::VehicleRunResult& r = flight ? flight->vehicle : local;
+    const auto flight_start = std::chrono::steady_clock::now();
     r = vehicle::fly_vehicle(launch->environment, model, launch->pad, settings, launch->altitude_breakpoints);
+    const double vehicle_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - flight_start).count();
+    BodyCost& elements = rec.cost[static_cast<int>(BodyKind::elements)];
+    for (const auto& d : r.debris) elements += {d.run.steps, d.run.rhs_evaluations, d.run.seconds};
+    rec.cost[static_cast<int>(BodyKind::vehicle)] = {r.steps - elements.steps, r.rhs_evaluations - elements.rhs_evaluations,
+                                                     vehicle_seconds - elements.seconds};
     rec.status = r.status;
     rec.reason = r.reason;
     rec.steps = r.steps;
@@ -143,7 +150,7 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flig
                                       dynamics::BallisticSystem(launch->environment, std::move(body)),
                                       f.x,
                                       r.final_time + 4 * settings.max_time,
-                                      settings.integrator,
+                                      ctx.fragment_integrator,
                                       sample_interval,
                                       launch->altitude_breakpoints,
                                       {}};
@@ -153,6 +160,7 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flig
         if (flight) flight->fragment_names.push_back(fc.name);
         rec.steps += fr.steps;
         rec.rhs_evaluations += fr.rhs_evaluations;
+        rec.cost[static_cast<int>(BodyKind::fragments)] += {fr.steps, fr.rhs_evaluations, fr.seconds};
         if (fr.impacted) {
           const auto& last = fr.events.back();
           Impact im = impact_of(env, last.t, last.x, f.mass, f.mass / (fc.drag_coefficient * fc.area), fc.area);

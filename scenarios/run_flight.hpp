@@ -18,7 +18,9 @@ namespace fp::scenarios {
 struct CampaignContext {
   vehicle::LaunchSpec mission;      ///< the nominal mission
   vehicle::PreparedLaunch launch;   ///< the nominal, built once; runs share its models
-  propagation::Settings integrator; ///< of every flight of the campaign
+  propagation::Settings integrator; ///< of the vehicle's flight
+  propagation::Settings element_integrator;   ///< of the dropped elements' flights to impact
+  propagation::Settings fragment_integrator;  ///< of the breakup fragments' flights to impact
   double max_time = 0.0;            ///< s, end time of the vehicle's flight; 0: the mission's
   FailureModel failures;
   /// The strata of a campaign with a probability model (empty: modes drawn by weight).
@@ -44,6 +46,21 @@ struct Impact {
   double area = 0.0;  ///< m^2: the body's reference area (fragment class, element debris, vehicle frontal)
 };
 
+/// What a kind of body cost in a run: the vehicle (to impact, orbit or breakup), the elements it
+/// dropped, the fragments of its breakup.
+struct BodyCost {
+  std::int64_t steps = 0, rhs_evaluations = 0;
+  double seconds = 0.0;  ///< wall time
+  BodyCost& operator+=(const BodyCost& o) {
+    steps += o.steps;
+    rhs_evaluations += o.rhs_evaluations;
+    seconds += o.seconds;
+    return *this;
+  }
+};
+enum class BodyKind { vehicle = 0, elements = 1, fragments = 2 };
+using CostAccounts = std::array<BodyCost, 3>;  ///< indexed by BodyKind
+
 struct RunRecord {
   std::uint64_t run = 0;
   int mode = -1;
@@ -56,6 +73,8 @@ struct RunRecord {
   std::vector<Impact> impacts;
   std::int64_t steps = 0, rhs_evaluations = 0;
   double wall_time = 0.0;  ///< s
+  /// steps, RHS evaluations and time per kind of body (not in the journal: a benchmark's account)
+  CostAccounts cost{};
   /// The osculating orbit of a run that ends in orbit: perigee and apogee altitude above the
   /// equatorial radius (m) and inclination (rad); NaN otherwise.
   std::array<double, 3> orbit{NAN, NAN, NAN};

@@ -1,5 +1,6 @@
 #include "mission/simulation.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include "gravity/coefficient_file.hpp"
@@ -127,6 +128,7 @@ Simulation build_simulation(const MissionSpec& spec,
 }
 
 RunResult fly(const Simulation& sim, bool record_history, double t0) {
+  const auto start = std::chrono::steady_clock::now();
   RunResult out;
   out.events.reserve(8);
   FlightEvents events(*sim.environment, sim.altitude_breakpoints, sim.mach_breakpoints);
@@ -149,6 +151,7 @@ RunResult fly(const Simulation& sim, bool record_history, double t0) {
     out.events.push_back({"end", o.t, o.x});
   if (record_history && (out.history.empty() || out.history.back().t < o.t))
     out.history.push_back({o.t, o.x});
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 

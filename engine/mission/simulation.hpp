@@ -53,6 +53,7 @@ struct RunResult {
   std::vector<Sample> history;  ///< at the sample interval, plus start and final states
   std::int64_t steps = 0;
   std::int64_t rhs_evaluations = 0;
+  double seconds = 0.0;  ///< wall time of the flight (for the cost accounts; not reproducible)
 };
 
 /// Flies the simulation from t0 (s from the epoch; x0 is the state there); records the history

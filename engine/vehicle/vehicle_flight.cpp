@@ -109,7 +109,7 @@ VehicleRunResult fly_vehicle(std::shared_ptr<const dynamics::Environment> env,
                             dynamics::BallisticSystem(env, std::move(body)),
                             sep.x,
                             sep.t + settings.max_time * 4,
-                            settings.integrator,
+                            settings.debris_integrator.value_or(settings.integrator),
                             settings.sample_interval,
                             altitude_breakpoints,
                             {}};

@@ -2,6 +2,7 @@
 /// Flies a launch vehicle from the pad: the vehicle to impact, orbit or the end time, then every
 /// element it dropped as its own 6-DOF ballistic body to impact.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,9 @@ struct VehicleRunResult {
 
 struct VehicleFlightSettings {
   propagation::Settings integrator;
+  /// The integrator of the dropped elements' flights (an impact point needs metres, not the
+  /// vehicle's millimetres); unset: `integrator`.
+  std::optional<propagation::Settings> debris_integrator;
   double max_time = 1000.0;        ///< s
   double sample_interval = 1.0;    ///< s
   bool record_history = true;

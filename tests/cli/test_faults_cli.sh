@@ -37,6 +37,7 @@ check "a journal of the format without checks is refused with a clear message" "
 # Results and journal compared by merge and replay (the per-run CRC in /runs/journal_check).
 check "replay confirms the run against its journal" "$fp replay $tmp/ref.h5 7 --out $tmp/r7.h5 | grep -q 'the results file and its journal agree on this run'"
 check "two shards" "run --out $tmp/s0.h5 --shard 0/2 > /dev/null && run --out $tmp/s1.h5 --shard 1/2 > /dev/null"
+check "merge refuses a split with a shard missing" "! $fp merge $tmp/m1.h5 $tmp/s0.h5 2> $tmp/err.txt && grep -q 'split in 2 shards; shard 1 missing' $tmp/err.txt && [ ! -e $tmp/m1.h5 ]"
 check "merge confirms both shards against their journals" "$fp merge $tmp/m.h5 $tmp/s0.h5 $tmp/s1.h5 | grep -q '2 confirmed run by run against their journals'"
 # Run 6's record replaced by a valid record of another flight: the journal no longer matches.
 $py $tools/journal_edit.py $tmp/s0.h5.journal replace 6

@@ -9,6 +9,8 @@ namespace fp::cli {
 inline scenarios::CampaignContext campaign_context(const config::CampaignSpec& spec) {
   scenarios::CampaignContext ctx = scenarios::campaign_context(spec.mission);
   ctx.integrator = spec.integrator;
+  ctx.element_integrator = spec.element_integrator;
+  ctx.fragment_integrator = spec.fragment_integrator;
   ctx.max_time = spec.max_time;
   ctx.dispersions = spec.dispersions;
   ctx.failures = spec.failures;

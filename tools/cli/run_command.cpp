@@ -252,6 +252,19 @@ int run(const std::vector<std::string>& args) {
               out.c_str(), index.size(), static_cast<unsigned long long>(summary.progress.done), summary.progress.elapsed,
               rate, summary.progress.done ? double(summary.steps) / summary.progress.done : 0.0,
               summary.progress.done ? double(summary.rhs_evaluations) / summary.progress.done : 0.0);
+  if (summary.progress.done > 0) {
+    // Where the work goes: a kind of body's RHS evaluations per run and what one costs (the
+    // right-hand side with its steps, events and guidance: the flight's time over its RHS count).
+    std::printf("cost per run:");
+    const char* names[] = {"vehicle", "elements", "fragments"};
+    const double n = static_cast<double>(summary.progress.done);
+    for (std::size_t k = 0; k < summary.cost.size(); ++k) {
+      const auto& c = summary.cost[k];
+      std::printf("%s %s %.0f RHS, %.0f steps, %.2f us/RHS", k ? ";" : "", names[k], c.rhs_evaluations / n, c.steps / n,
+                  c.rhs_evaluations > 0 ? 1e6 * c.seconds / static_cast<double>(c.rhs_evaluations) : 0.0);
+    }
+    std::printf("\n");
+  }
   if (insertion.nominal > 0) {
     std::printf("nominal runs: %llu, in orbit %llu (%.2f %%)", static_cast<unsigned long long>(insertion.nominal),
                 static_cast<unsigned long long>(insertion.in_orbit), 100.0 * insertion.in_orbit / insertion.nominal);

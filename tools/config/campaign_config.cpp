@@ -124,6 +124,8 @@ CampaignSpec read_campaign(MapReader& root, const std::string& path, const std::
   c.seed = static_cast<std::uint64_t>(m.integer_or("seed", 1, 0, 4'000'000'000L));
   c.threads = static_cast<unsigned>(m.integer_or("threads", 0, 0, 1024));
   c.integrator = read_integrator(m.optional_map("integrator"), c.mission.mission.integrator);
+  c.element_integrator = read_integrator(m.optional_map("element_integrator"), c.integrator);
+  c.fragment_integrator = read_integrator(m.optional_map("fragment_integrator"), c.integrator);
   c.max_time = m.number_or("max_time", 0.0, Range{0.0, 1e6});
   const bool stratified = m.has("probability");
   m.sequence("failures", [&](YAML::Node n, const std::string& p) {

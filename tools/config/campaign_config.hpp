@@ -40,6 +40,10 @@ struct CampaignSpec {
   /// The integrator of the campaign's flights: the mission's, with the campaign's
   /// `integrator` keys on top (campaigns can afford looser tolerances than a single trajectory).
   propagation::Settings integrator;
+  /// The dropped elements' and the fragments' integrators: `integrator` with the keys of
+  /// `element_integrator` / `fragment_integrator` on top (README: the convergence study behind
+  /// the bundled values).
+  propagation::Settings element_integrator, fragment_integrator;
   /// s: when the vehicle's flight ends if nothing lands or reaches orbit; a suborbital coast
   /// needs longer than the nominal's ascent. 0: the mission's max_time.
   double max_time = 0.0;
