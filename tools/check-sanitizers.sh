@@ -2,7 +2,7 @@
 # Builds Footprint with AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/, -O1 -g)
 # and runs the whole test suite and the README's main job (the guided ascent, a 200-run failure
 # campaign, its analysis, exports and report) under them. Any report fails the script. Takes
-# about 35 minutes on 2 cores from a cold cache (see README, "Sanitizers and fuzzing"); run it
+# about 40 minutes on 2 cores from a cold cache (see README, "Sanitizers and fuzzing"); run it
 # before each release note. Usage: tools/check-sanitizers.sh [RUNS]   (default 200)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

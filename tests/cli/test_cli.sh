@@ -29,6 +29,7 @@ check "gravity file degree too high" "! echo '7e6,0,0' | $fp gravity --model $sr
 check "launch: thesis Delta II timeline" "$fp simulate $src/configs/delta2-thesis.yaml --out $tmp/d2.h5 > $tmp/d2.txt && grep -q 'jettison strap_on_1 .*t =    64.00' $tmp/d2.txt && grep -q 'ignition third_stage .*t =   700.00' $tmp/d2.txt && grep -q 'impact strap_on_4' $tmp/d2.txt"
 check "launch HDF5 has mass properties, thrust, gimbal, debris" "h5ls -r $tmp/d2.h5 | grep -q '/vehicle/inertia' && h5ls -r $tmp/d2.h5 | grep -q '/vehicle/gimbal' && h5ls -r $tmp/d2.h5 | grep -q '/debris/first_stage/latitude' && h5ls -r $tmp/d2.h5 | grep -q '/timeline/name'"
 check "launch validate" "$fp validate $src/configs/delta2-ascent.yaml | grep -q 'ok (launch'"
+check "campaign validate" "$fp validate $src/configs/campaign-delta2-failures.yaml | grep -q 'ok (campaign .delta2-failures., 2000 runs, 12 failure modes, 32 strata' && ! $fp validate $src/configs/campaign-delta2-failures.yaml --set campaign.runs=10 2> $tmp/err.txt && grep -q 'at least 64 runs' $tmp/err.txt"
 # Closed-loop guidance (UPFG from 116 s): the 6-DOF Delta II reaches its 185 km circular target at
 # 28.6 deg within 0.5 km and 0.02 deg, MECO by depletion at 263.3 s, cutoff by the guidance.
 guided_orbit() {

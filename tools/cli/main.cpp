@@ -17,7 +17,7 @@ void usage(std::ostream& o) {
        "usage: footprint COMMAND [options]\n\n"
        "commands:\n"
        "  simulate CONFIG [--out FILE.h5] [--set key.path=value ...]  fly one trajectory\n"
-       "  validate CONFIG [--set key.path=value ...]                  check a config\n"
+       "  validate CONFIG [--set key.path=value ...]                  check a mission, launch or campaign\n"
        "  gravity --model builtin|PATH --degree N [--order M]         gravity at ECEF points\n"
        "  run CAMPAIGN.yaml --out RESULTS.h5 [--runs N] [--threads N] [--shard k/N] [--resume]\n"
        "                                                              a Monte Carlo campaign\n"

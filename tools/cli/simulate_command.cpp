@@ -4,8 +4,9 @@
 #include <iostream>
 #include <numbers>
 
-#include "cli/safe_output.hpp"
+#include "cli/campaign_setup.hpp"
 #include "cli/commands.hpp"
+#include "cli/safe_output.hpp"
 #include "config/config_error.hpp"
 #include "config/launch_config.hpp"
 #include "output/vehicle_file.hpp"
@@ -142,6 +143,14 @@ int simulate(const std::vector<std::string>& args) {
 int validate(const std::vector<std::string>& args) {
   const Parsed p = parse(args, "validate", "Checks a config and says what is wrong or that it is fine.", false);
   if (p.help) return 0;
+  if (config::is_campaign_file(p.config)) {
+    const config::CampaignSpec spec = config::load_campaign(p.config, p.sets);
+    const scenarios::CampaignContext ctx = campaign_context(spec);  // refuses, e.g., too few runs for its strata
+    std::printf("%s: ok (campaign '%s', %llu runs, %zu failure modes, %zu strata, mission %s)\n", p.config.c_str(),
+                spec.name.c_str(), static_cast<unsigned long long>(spec.runs), spec.failures.modes.size(),
+                ctx.strata.strata().size(), spec.mission_path.c_str());
+    return 0;
+  }
   const config::AnySpec any = config::load_any(p.config, p.sets);
   if (const auto* launch = std::get_if<vehicle::LaunchSpec>(&any)) {
     vehicle::initial_mode(launch->vehicle);  // throws if the vehicle has too many motors or elements

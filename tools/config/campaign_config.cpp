@@ -200,6 +200,15 @@ CampaignSpec read_campaign(MapReader& root, const std::string& path, const std::
 
 }  // namespace
 
+bool is_campaign_file(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::Load(read_text(path));
+    return root.IsMap() && root["campaign"];
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 CampaignSpec load_campaign(const std::string& path, const std::vector<std::string>& overrides, Document* document) {
   const std::string dir = directory_of(path);
   MapReader root = open_document(read_text(path), path, dir, overrides, document);

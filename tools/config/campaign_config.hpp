@@ -57,6 +57,10 @@ struct CampaignSpec {
   RecordSpec record;
 };
 
+/// Whether the YAML file at `path` is a campaign (a top-level `campaign` map); false for a file
+/// that cannot be read or parsed (its loader then says why).
+bool is_campaign_file(const std::string& path);
+
 CampaignSpec load_campaign(const std::string& path, const std::vector<std::string>& overrides = {},
                            Document* document = nullptr);
 
