@@ -61,9 +61,8 @@ constexpr std::size_t kCheckTail = 10;  // what follows "E": '\t', 8 hex digits,
 
 /// The check at the end of a line ("...\tE\t%08x\n"), or false if there is none or it fails.
 bool verified(const std::string& line, std::uint32_t& check) {
-  constexpr std::size_t tail = kCheckTail;
-  if (line.size() < tail + 3 || line.back() != '\n' || line[line.size() - tail] != '\t') return false;
-  const std::size_t body = line.size() - tail;
+  if (line.size() < kCheckTail + 3 || line.back() != '\n' || line[line.size() - kCheckTail] != '\t') return false;
+  const std::size_t body = line.size() - kCheckTail;
   if (line.compare(body - 2, 2, "\tE") != 0) return false;
   std::uint32_t v = 0;
   for (std::size_t i = body + 1; i < line.size() - 1; ++i) {
@@ -184,8 +183,9 @@ struct LineRead {
 LineRead next_line(std::istream& in, std::string& line) {
   line.clear();
   LineRead r;
-  char c;
-  while (in.get(c)) {
+  std::streambuf& buf = *in.rdbuf();  // character by character, without a stream sentry each
+  for (int next = buf.sbumpc(); next != std::char_traits<char>::eof(); next = buf.sbumpc()) {
+    const char c = static_cast<char>(next);
     ++r.bytes;
     if (c == '\n') {
       r.complete = true;

@@ -176,6 +176,8 @@ void write_campaign(const std::string& path, const CampaignHeader& h, std::size_
       runs.put(orbit, r.orbit[0]);
       runs.put(orbit, r.orbit[1]);
       runs.put(orbit, r.orbit[2] * kDeg);
+      // Recomputed from the parsed record, not passed along: equal to the journal's only if the
+      // text round trip is exact, which merge and replay then rely on.
       runs.put(check, static_cast<double>(scenarios::journal_check(r)));
       const int st = stratified ? h.strata.stratum_of(r.run) : -1;
       runs.put(stratum, st);

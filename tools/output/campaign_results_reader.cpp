@@ -13,12 +13,6 @@ namespace {
 
 constexpr double kRad = std::numbers::pi / 180.0;
 
-std::vector<double> column(const H5::Group& g, const std::string& name, std::size_t rows) { return read_rows(g, name, rows); }
-
-std::vector<std::string> strings(const H5::Group& g, const std::string& name, std::size_t rows) {
-  return read_string_rows(g, name, rows);
-}
-
 /// Rows of a table column (its first dimension), refusing what is not a 1-D or 2-D dataset.
 std::size_t rows_of(const H5::Group& g, const std::string& name) {
   if (!g.nameExists(name)) throw std::runtime_error(g.getObjName() + "/" + name + " is missing");
@@ -117,14 +111,14 @@ assessment::CampaignResults read_campaign_results(const std::string& path) {
     const H5::Group runs = f.openGroup("/runs");
     std::size_t n = 0, c = 0;
     const std::vector<double> id = read_matrix(runs, "run", n, c);
-    const auto mode = column(runs, "mode", n);
-    const auto ftime = column(runs, "failure_time", n);
-    const auto mode_name = strings(runs, "mode_name", n);
-    const auto kind = strings(runs, "failure_kind", n);
-    const auto end = strings(runs, "end", n);
+    const auto mode = read_rows(runs, "mode", n);
+    const auto ftime = read_rows(runs, "failure_time", n);
+    const auto mode_name = read_string_rows(runs, "mode_name", n);
+    const auto kind = read_string_rows(runs, "failure_kind", n);
+    const auto end = read_string_rows(runs, "end", n);
     const bool weighted = runs.nameExists("weight") && runs.nameExists("stratum");
-    const auto stratum = weighted ? column(runs, "stratum", n) : std::vector<double>(n, -1.0);
-    const auto weight = weighted ? column(runs, "weight", n) : std::vector<double>(n, std::nan(""));
+    const auto stratum = weighted ? read_rows(runs, "stratum", n) : std::vector<double>(n, -1.0);
+    const auto weight = weighted ? read_rows(runs, "weight", n) : std::vector<double>(n, std::nan(""));
     for (std::size_t i = 0; i < n; ++i)
       r.runs.push_back({static_cast<std::uint64_t>(id[i]),  // checked by check_results_file
                         static_cast<int>(whole_number(mode[i], 1u << 20, "/runs/mode[" + std::to_string(i) + "]")),
@@ -139,9 +133,9 @@ assessment::CampaignResults read_campaign_results(const std::string& path) {
       std::size_t ns = 0;
       const auto label = read_strings(g, "label");
       ns = label.size();
-      const auto smode = strings(g, "mode_name", ns), sphase = strings(g, "phase_name", ns);
-      const auto phase = column(g, "phase", ns), start = column(g, "start", ns), send = column(g, "end", ns);
-      const auto prob = column(g, "probability", ns), sruns = column(g, "runs", ns);
+      const auto smode = read_string_rows(g, "mode_name", ns), sphase = read_string_rows(g, "phase_name", ns);
+      const auto phase = read_rows(g, "phase", ns), start = read_rows(g, "start", ns), send = read_rows(g, "end", ns);
+      const auto prob = read_rows(g, "probability", ns), sruns = read_rows(g, "runs", ns);
       for (std::size_t k = 0; k < ns; ++k) {
         if (!(prob[k] >= 0 && prob[k] <= 1)) throw std::runtime_error("/strata/probability[" + std::to_string(k) + "] is not a probability");
         r.strata.push_back({label[k], smode[k], sphase[k], phase[k] < 0, start[k], send[k], prob[k],
@@ -155,15 +149,15 @@ assessment::CampaignResults read_campaign_results(const std::string& path) {
 
     const H5::Group im = f.openGroup("/impacts");
     const std::vector<double> irun = read_matrix(im, "run", n, c);
-    const auto body = strings(im, "body", n);
-    const auto body_id = column(im, "body_id", n);
-    const auto name = strings(im, "body_name", n);
-    const auto t = column(im, "time", n);
-    const auto lat = column(im, "latitude", n);
-    const auto lon = column(im, "longitude", n);
-    const auto mass = column(im, "mass", n);
-    const auto ke = column(im, "kinetic_energy", n);
-    const auto area = column(im, "area", n);
+    const auto body = read_string_rows(im, "body", n);
+    const auto body_id = read_rows(im, "body_id", n);
+    const auto name = read_string_rows(im, "body_name", n);
+    const auto t = read_rows(im, "time", n);
+    const auto lat = read_rows(im, "latitude", n);
+    const auto lon = read_rows(im, "longitude", n);
+    const auto mass = read_rows(im, "mass", n);
+    const auto ke = read_rows(im, "kinetic_energy", n);
+    const auto area = read_rows(im, "area", n);
     for (std::size_t i = 0; i < n; ++i)
       r.impacts.push_back({static_cast<std::uint64_t>(irun[i]), body[i],  // run ids checked by check_results_file
                            static_cast<int>(whole_number(body_id[i], 1u << 30, "/impacts/body_id[" + std::to_string(i) + "]")), name[i], t[i],
@@ -172,13 +166,13 @@ assessment::CampaignResults read_campaign_results(const std::string& path) {
     if (f.nameExists("/nominal") && f.nameExists("/nominal/vehicle")) {
       const H5::Group v = f.openGroup("/nominal/vehicle");
       const std::vector<double> vt = read_matrix(v, "time", n, c);
-      const auto vlat = column(v, "latitude", n), vlon = column(v, "longitude", n), valt = column(v, "altitude", n);
+      const auto vlat = read_rows(v, "latitude", n), vlon = read_rows(v, "longitude", n), valt = read_rows(v, "altitude", n);
       for (std::size_t i = 0; i < n; ++i) r.nominal.push_back({vt[i], vlat[i] * kRad, vlon[i] * kRad, valt[i], 0.0});
     }
     if (f.nameExists("/nominal") && f.nameExists("/nominal/iip")) {
       const H5::Group g = f.openGroup("/nominal/iip");
       const std::vector<double> it = read_matrix(g, "time", n, c);
-      const auto ilat = column(g, "latitude", n), ilon = column(g, "longitude", n), iti = column(g, "impact_time", n);
+      const auto ilat = read_rows(g, "latitude", n), ilon = read_rows(g, "longitude", n), iti = read_rows(g, "impact_time", n);
       for (std::size_t i = 0; i < n; ++i) r.iip.push_back({it[i], ilat[i] * kRad, ilon[i] * kRad, 0.0, iti[i]});
     }
   } catch (const H5::Exception& e) {
