@@ -13,11 +13,13 @@ campaign:
   # stages within ~10 m after 2 500 km; tumbling re-entries are chaotic at any tolerance.
   integrator: {rel_tol: 1.0e-7, abs_tol: 1.0e-4}
   # The dropped stages and the fragments need their impact point to metres, not the vehicle's
-  # millimetres: against a rel 1e-11 reference over 300 runs (tools/tolerance-study.sh, README)
-  # these settings miss by 0.7 m median, 3.2 m at the 99th percentile, 6.2 m at worst, and fly
-  # those bodies on 12.4k RHS evaluations a run instead of 27.8k at the vehicle's setting.
-  element_integrator: {rel_tol: 1.0e-5, abs_tol: 1.0e-2}
-  fragment_integrator: {rel_tol: 1.0e-5, abs_tol: 1.0e-2}
+  # millimetres, and they step over the models' kinks (wind and US76 knots) instead of restarting
+  # there: against a rel 1e-11 reference restarted at every kink, over 300 runs
+  # (tools/tolerance-study.sh, README), these settings miss by 1.6-1.8 m median, 4.6-10 m at the
+  # 99th percentile, 15 m at worst, and fly those bodies on 8.3k RHS evaluations a run instead
+  # of 15.9k with restarts at the kinks (whose errors are 0.7/2.4/3.5 m).
+  element_integrator: {rel_tol: 1.0e-5, abs_tol: 1.0e-2, restart_at_kinks: false}
+  fragment_integrator: {rel_tol: 1.0e-5, abs_tol: 1.0e-2, restart_at_kinks: false}
   # A suborbital coast (a flight short of orbit) takes longer than the ascent to land.
   max_time: 7200
   # Dispersions of every run (each drawn from the run's own streams; 1 sigma unless a range):

@@ -16,10 +16,10 @@ Impact impact_of(const dynamics::Environment& env, double t, const dynamics::Sta
   Impact im;
   im.t = t;
   const dynamics::FlightConditions fc = dynamics::flight_conditions(env, t, x);
-  im.latitude = fc.geodetic.latitude;
-  im.longitude = fc.geodetic.longitude;
+  im.latitude = fc.geodetic.latitude();
+  im.longitude = fc.geodetic.longitude();
   im.r_g = fc.r_g;
-  const Eigen::Vector3d v_ned = earth::Ellipsoid::ned_from_ecef(fc.geodetic.latitude, fc.geodetic.longitude) * fc.v_g;
+  const Eigen::Vector3d v_ned = fc.geodetic.ned_from_ecef() * fc.v_g;
   im.speed = v_ned.norm();
   im.flight_path_angle = im.speed > 0 ? std::asin(std::clamp(-v_ned.z() / im.speed, -1.0, 1.0)) : 0.0;
   im.mass = mass;

@@ -15,7 +15,7 @@ FlightConditions flight_conditions(const Environment& env, double t, const Eigen
   fc.c_bi = frames::dcm_from_quaternion(q_bv) * env.c_vi;
   fc.r_g = fc.c_gi * fc.r_i;
   fc.v_g = fc.c_gi * (fc.v_i - env.rotation.omega_inertial().cross(fc.r_i));
-  fc.geodetic = env.earth.to_geodetic(fc.r_g);
+  fc.geodetic = env.earth.locate(fc.r_g);
 
   const atmosphere::Sample air = atmosphere::sample(env.atmosphere, fc.geodetic.altitude);
   fc.density = air.density * env.density_scale;
@@ -27,9 +27,7 @@ FlightConditions flight_conditions(const Environment& env, double t, const Eigen
   const atmosphere::Wind wind = env.wind.sample(fc.geodetic.altitude);
   Eigen::Vector3d v_air_g = fc.v_g;
   if (wind.east != 0.0 || wind.north != 0.0) {
-    const Eigen::Matrix3d c_ng =
-        earth::Ellipsoid::ned_from_ecef(fc.geodetic.latitude, fc.geodetic.longitude);
-    v_air_g -= c_ng.transpose() * Eigen::Vector3d(wind.north, wind.east, 0.0);
+    v_air_g -= fc.geodetic.ned_from_ecef().transpose() * Eigen::Vector3d(wind.north, wind.east, 0.0);
   }
   fc.v_air_i = fc.c_gi.transpose() * v_air_g;
   fc.v_air_b = fc.c_bi * fc.v_air_i;

@@ -15,7 +15,7 @@ struct FlightConditions {
   Eigen::Matrix3d c_bi;          ///< B from I
   Eigen::Vector3d r_g;           ///< m, ECEF
   Eigen::Vector3d v_g;           ///< m/s, Earth-relative, in G
-  earth::Geodetic geodetic;      ///< rad, rad, m above the ellipsoid
+  earth::GeodeticPoint geodetic;  ///< latitude and longitude (sines, cosines), m above the ellipsoid
   Eigen::Vector3d v_air_i;       ///< m/s, air-relative velocity in I: v - omega_E x r - wind
   Eigen::Vector3d v_air_b;       ///< the same in B
   double airspeed = 0.0;         ///< m/s

@@ -18,6 +18,22 @@ struct Geodetic {
   double altitude = 0.0;
 };
 
+/// A point's geodetic position as the sines and cosines of its latitude and longitude, as the
+/// right-hand side uses them (the local vertical, the NED frame): no angle is formed on the hot
+/// path. The angles are there when asked for.
+struct GeodeticPoint {
+  double sin_lat = 0.0, cos_lat = 1.0;
+  double sin_lon = 0.0, cos_lon = 1.0;
+  double altitude = 0.0;  ///< m above the ellipsoid
+  double latitude() const;   ///< rad
+  double longitude() const;  ///< rad in (-pi, pi]
+  Geodetic angles() const { return {latitude(), longitude(), altitude}; }
+  /// C_NG of Ellipsoid::ned_from_ecef at this point.
+  Eigen::Matrix3d ned_from_ecef() const;
+  /// The geodetic up (outward normal) unit vector in ECEF.
+  Eigen::Vector3d up() const { return {cos_lat * cos_lon, cos_lat * sin_lon, sin_lat}; }
+};
+
 class Ellipsoid {
  public:
   /// Equatorial radius a (m) and flattening f (0 for a sphere of radius a).
@@ -29,13 +45,21 @@ class Ellipsoid {
   double flattening() const { return f_; }
   double eccentricity_squared() const { return f_ * (2.0 - f_); }
 
+  /// Through GeographicLib::Geocentric::Reverse (the reference conversion).
   Geodetic to_geodetic(const Eigen::Vector3d& ecef) const;
+  /// The same point in closed form without trigonometric calls (Vermeille 2011, in Karney's
+  /// arrangement that avoids cancellation), for the right-hand side: within 1e-8 m + 1e-15 |r|
+  /// in height (rounding: 4e-8 m at GEO) and 1e-15 rad in latitude of to_geodetic from 100 km
+  /// off the centre to beyond the Moon (tests/earth/test_geodetic_point.cpp); nearer the
+  /// centre it defers to to_geodetic.
+  GeodeticPoint locate(const Eigen::Vector3d& ecef) const;
   Eigen::Vector3d to_ecef(const Geodetic& g) const;
   /// C_NG: rows are north, east, down unit vectors in ECEF at (lat, lon).
   static Eigen::Matrix3d ned_from_ecef(double latitude, double longitude);
 
  private:
   double a_, f_;
+  double e2_, e2m_, e4_;  // e^2, 1 - e^2, e^4
   std::shared_ptr<const void> geocentric_;  // GeographicLib::Geocentric, kept out of this header
 };
 

@@ -50,10 +50,12 @@ Matrix3d Placement::rotation() const {
   return r;
 }
 
-MassMoments place(const MassMoments& m, const Placement& p) {
-  if (p.is_identity()) return m;
-  const Vector3d d = p.origin();
-  const Matrix3d r = p.rotation();
+MassMoments place(const MassMoments& m, const Placement& p) { return place(m, PlacementFrame(p)); }
+
+MassMoments place(const MassMoments& m, const PlacementFrame& p) {
+  if (p.identity) return m;
+  const Vector3d& d = p.origin;
+  const Matrix3d& r = p.rotation;
   MassMoments o;
   o.mass = m.mass;
   o.mass_rate = m.mass_rate;
@@ -78,12 +80,15 @@ MassProperties place(const MassProperties& m, const Placement& p) {
 
 Assembly::Assembly(std::vector<Component> components) {
   components_.reserve(components.size());
+  frames_.reserve(components.size());
   for (auto& c : components) add(std::move(c));
 }
 
 std::size_t Assembly::add(Component component) {
   tank_count_ = std::max(tank_count_, tanks_of(component.body));
+  frames_.emplace_back(component.placement);
   components_.push_back(std::move(component));
+  gather();
   return components_.size() - 1;
 }
 
@@ -91,15 +96,14 @@ const Component& Assembly::component(std::size_t index) const { return component
 
 void Assembly::set_attached(std::size_t index, bool attached) {
   components_.at(index).attached = attached;
+  gather();
 }
 
-MassMoments Assembly::moments(std::span<const PropellantState> tanks) const {
-  if (tanks.size() < tank_count_)
-    throw std::out_of_range("fp::mass::Assembly: fewer propellant states than tanks");
-  MassMoments total;
-  for (const Component& c : components_) {
-    if (!c.attached) continue;
-    const MassMoments m = std::visit(
+namespace {
+
+MassMoments placed_moments(const Component& c, const PlacementFrame& frame,
+                           std::span<const PropellantState> tanks) {
+  return place(std::visit(
         [&](const auto& b) -> MassMoments {
           using T = std::decay_t<decltype(b)>;
           if constexpr (std::is_same_v<T, Assembly>) {
@@ -111,9 +115,29 @@ MassMoments Assembly::moments(std::span<const PropellantState> tanks) const {
             return fp::mass::moments(b.properties());
           }
         },
-        c.body);
-    total += place(m, c.placement);
+        c.body), frame);
+}
+
+}  // namespace
+
+void Assembly::gather() {
+  fixed_ = MassMoments{};
+  variable_.clear();
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    const Component& c = components_[i];
+    if (!c.attached) continue;
+    if (tanks_of(c.body) > 0)
+      variable_.push_back(i);
+    else
+      fixed_ += placed_moments(c, frames_[i], {});
   }
+}
+
+MassMoments Assembly::moments(std::span<const PropellantState> tanks) const {
+  if (tanks.size() < tank_count_)
+    throw std::out_of_range("fp::mass::Assembly: fewer propellant states than tanks");
+  MassMoments total = fixed_;
+  for (std::size_t i : variable_) total += placed_moments(components_[i], frames_[i], tanks);
   return total;
 }
 

@@ -7,7 +7,10 @@
 /// An Assembly is a list of Components; each is a primitive or a sub-assembly (a strap-on), with
 /// a Placement and an attached flag. Evaluation sums mass moments about the parent origin
 /// (MassMoments), transforms them by each placement, and converts once at the top into the
-/// properties about the instantaneous CM (mass_state). It allocates nothing and is const.
+/// properties about the instantaneous CM (mass_state). It allocates nothing and is const. The
+/// placed moments of the attached components without propellant do not change between
+/// attachments: they are summed once when the list or an attachment changes, so an evaluation
+/// visits only the propellant loads (two tanks of a Delta II instead of ~40 parts).
 #include <cstddef>
 #include <span>
 #include <string>
@@ -38,10 +41,22 @@ struct Placement {
   bool is_identity() const { return station == 0.0 && radius == 0.0 && angle == 0.0; }
 };
 
+/// A Placement's origin and rotation, formed once (their sines and cosines stay off the
+/// right-hand side).
+struct PlacementFrame {
+  PlacementFrame() = default;
+  explicit PlacementFrame(const Placement& p)
+      : origin(p.origin()), rotation(p.rotation()), identity(p.is_identity()) {}
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  bool identity = true;
+};
+
 /// Moments (and their rates) of a component expressed in its parent's frame:
 /// q -> R q + m d; J -> R J R^T + 2 (d . R q) 1 - (d (R q)^T + (R q) d^T) + m (|d|^2 1 - d d^T)
 /// (the parallel-axis theorem about the parent origin); the same linear map for the rates.
 MassMoments place(const MassMoments& m, const Placement& p);
+MassMoments place(const MassMoments& m, const PlacementFrame& p);
 /// Properties in the parent frame: cm -> d + R cm, I -> R I R^T.
 MassProperties place(const MassProperties& m, const Placement& p);
 
@@ -72,8 +87,12 @@ class Assembly {
   MassState evaluate(std::span<const PropellantState> tanks) const;
 
  private:
+  void gather();  // fixed_ and variable_ from the components and their attachment
   std::vector<Component> components_;
+  std::vector<PlacementFrame> frames_;  // of each component's placement
   std::size_t tank_count_ = 0;
+  MassMoments fixed_;                  // about the origin: attached components without tanks
+  std::vector<std::size_t> variable_;  // attached components with a tank (or holding one)
 };
 
 /// What a component is: a primitive or a sub-assembly.

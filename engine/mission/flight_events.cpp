@@ -26,10 +26,7 @@ EventAir event_air(const dynamics::Environment& env, double t, const dynamics::S
   a.altitude = fc.geodetic.altitude;
   a.mach = fc.mach;
   a.q_alpha = fc.dynamic_pressure * fc.total_alpha;
-  const double cl = std::cos(fc.geodetic.latitude);
-  a.vertical_speed = Eigen::Vector3d(cl * std::cos(fc.geodetic.longitude), cl * std::sin(fc.geodetic.longitude),
-                                     std::sin(fc.geodetic.latitude))
-                         .dot(fc.v_g);
+  a.vertical_speed = fc.geodetic.up().dot(fc.v_g);
   return a;
 }
 

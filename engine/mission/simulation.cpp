@@ -131,7 +131,9 @@ RunResult fly(const Simulation& sim, bool record_history, double t0) {
   const auto start = std::chrono::steady_clock::now();
   RunResult out;
   out.events.reserve(8);
-  FlightEvents events(*sim.environment, sim.altitude_breakpoints, sim.mach_breakpoints);
+  const bool kinks = sim.integrator.restart_at_kinks;
+  FlightEvents events(*sim.environment, kinks ? sim.altitude_breakpoints : BreakpointBracket(),
+                      kinks ? sim.mach_breakpoints : BreakpointBracket());
   Recorder rec(events, t0, sim.sample_interval, record_history, out);
   if (record_history) {
     out.history.reserve(static_cast<std::size_t>(std::min((sim.t_end - t0) / sim.sample_interval, 1e6)) + 2);

@@ -3,6 +3,8 @@
 /// accepted step, the step's end points, and a dense-output state anywhere inside the step.
 /// The systems are passed with std::cref (odeint copies systems by value). A system type Sys
 /// provides `operator()(const State&, State&, double) const`.
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <stdexcept>
 
@@ -24,16 +26,57 @@ class StepCollapse : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// runge_kutta_dopri5 in odeint's dense-output stepper (FSAL, native 4th-order interpolant).
+/// Step-size control with the PI controller and Lund's stabilisation (Hairer, Norsett &
+/// Wanner, Solving ODEs I, 2nd ed., section IV.2 and their code DOPRI5: beta = 0.04, safety
+/// 0.9, factors in [0.2, 10]) in place of odeint's I controller, through odeint's StepAdjuster
+/// interface. Where stability rather than accuracy bounds the step (the TVC actuator's 0.1 s
+/// lag bounds dopri5 to ~0.33 s, the stability boundary over 10 /s), the I controller grows the
+/// step past the boundary and had a third of the vehicle's steps rejected; the PI controller
+/// holds it below. After a rejection the next step does not grow.
+class PiStepAdjuster {
+ public:
+  explicit PiStepAdjuster(double max_dt) : max_dt_(max_dt) {}
+  double decrease_step(double dt, double error, int error_order) const {
+    const double fac11 = std::pow(error, 1.0 / (error_order + 1) - 0.75 * kBeta);
+    rejected_ = true;
+    return std::min(max_dt_, dt / std::min(kMaxShrink, fac11 / kSafety));
+  }
+  double increase_step(double dt, double error, int stepper_order) const {
+    const double err = std::max(error, 1e-10);
+    double fac = std::pow(err, 1.0 / stepper_order - 0.75 * kBeta) / std::pow(err_old_, kBeta);
+    fac = std::clamp(fac / kSafety, 1.0 / kMaxGrow, kMaxShrink);
+    double next = std::min(max_dt_, dt / fac);
+    if (rejected_) next = std::min(next, dt);
+    rejected_ = false;
+    err_old_ = std::max(error, 1e-4);
+    return next;
+  }
+  bool check_step_size_limit(double dt) const { return dt <= max_dt_; }
+  double get_max_dt() const { return max_dt_; }
+
+ private:
+  static constexpr double kBeta = 0.04, kSafety = 0.9, kMaxShrink = 5.0, kMaxGrow = 10.0;
+  double max_dt_;
+  mutable double err_old_ = 1e-4;
+  mutable bool rejected_ = false;
+};
+
+/// runge_kutta_dopri5 in odeint's dense-output stepper (FSAL, native 4th-order interpolant),
+/// under the PI step-size controller.
 template <class State>
 class Dopri5Driver {
   using Stepper = odeint::runge_kutta_dopri5<State, double, State, double,
                                              odeint::vector_space_algebra>;
-  using Dense = odeint::dense_output_runge_kutta<odeint::controlled_runge_kutta<Stepper>>;
+  using Checker = odeint::default_error_checker<double, odeint::vector_space_algebra,
+                                                odeint::default_operations>;
+  using Controlled = odeint::controlled_runge_kutta<Stepper, Checker, PiStepAdjuster,
+                                                    odeint::initially_resizer,
+                                                    odeint::explicit_error_stepper_fsal_tag>;
+  using Dense = odeint::dense_output_runge_kutta<Controlled>;
 
  public:
   explicit Dopri5Driver(const Settings& s)
-      : dense_(odeint::make_dense_output(s.abs_tol, s.rel_tol, s.max_step, Stepper())) {}
+      : dense_(Controlled(Checker(s.abs_tol, s.rel_tol), PiStepAdjuster(s.max_step), Stepper())) {}
 
   template <class Sys>
   void initialize(const Sys&, const State& x, double t, double dt) {

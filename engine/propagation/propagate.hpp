@@ -86,11 +86,13 @@ Outcome<State> propagate_with(Driver& drv, const Sys& sys, Events& events, Obser
     out.x = x;
     return out;
   };
-  // After an event the stepper restarts with the step it was taking (most events are kinks of a
-  // smooth flight: a table knot, a thrust-curve corner); a real jump (a jettison) makes it
-  // reject that step once and shrink, which costs less than climbing back from initial_step.
+  // After an event the stepper restarts with half the step it was taking. Most events are a
+  // kink or a jump (a guidance cycle's new command, a jettison) that the full step fails on,
+  // once or twice at 6 evaluations each; half the step passes, and the controller grows it
+  // again at once (the vehicle of the bundled sweep: 9 % fewer evaluations than the full
+  // step, and a quarter of it is no better).
   auto restart = [&](double t, const State& x, double dt) {
-    drv.initialize(csys, x, t, std::clamp(dt, std::min(s.initial_step, s.max_step), s.max_step));
+    drv.initialize(csys, x, t, std::clamp(0.5 * dt, std::min(s.initial_step, s.max_step), s.max_step));
     for (int i = 0; i < n_events; ++i) g_prev[i] = events.g(i, t, x);
   };
   try {

@@ -21,6 +21,11 @@ struct Settings {
   double min_step = 1e-9;       ///< s; an adaptive step below it is a step-size collapse
   std::int64_t max_steps = 1'000'000;  ///< accepted steps before the run is abandoned
   double event_time_tolerance = 1e-9;  ///< s, bracket width at which a root is accepted
+  /// Restart the stepper at each kink of the models (a US76 layer boundary, a wind or C_D table
+  /// knot: a jump in the slope of the right-hand side), so that no step straddles one. False
+  /// steps over them under the error control instead: cheaper at loose tolerances, where the
+  /// step is long against the knot spacing (the tolerance study measures what it costs).
+  bool restart_at_kinks = true;
 };
 
 /// How a propagation ended.

@@ -40,6 +40,21 @@ double ThrustCurve::slope(double tau) const {
   return (thrust_[i] - thrust_[i - 1]) / (time_[i] - time_[i - 1]);
 }
 
+double ThrustCurve::burning(double tau) const {
+  if (time_.empty() || tau <= time_.back()) return (*this)(tau);
+  return std::max(0.0, thrust_.back() + last_slope() * (tau - time_.back()));
+}
+
+double ThrustCurve::burning_slope(double tau) const {
+  if (time_.empty() || tau < time_.back()) return slope(tau);
+  return burning(tau) > 0.0 ? last_slope() : 0.0;
+}
+
+double ThrustCurve::last_slope() const {
+  const std::size_t n = time_.size();
+  return (thrust_[n - 1] - thrust_[n - 2]) / (time_[n - 1] - time_[n - 2]);
+}
+
 double ThrustCurve::impulse(double tau) const {
   double sum = 0.0;
   for (std::size_t i = 1; i < time_.size(); ++i) {

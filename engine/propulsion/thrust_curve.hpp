@@ -17,6 +17,13 @@ class ThrustCurve {
 
   /// Vacuum thrust (N) at tau seconds after ignition.
   double operator()(double tau) const;
+  /// The thrust of a motor still burning at tau (N): the curve, continued past its last point
+  /// along its last piece (not below 0). The cutoff event ends a burn; the last stage of a step
+  /// that ends just past that event must not see the end before the event does (a jump in the
+  /// right-hand side that no step straddles: the error control halved the step towards it).
+  double burning(double tau) const;
+  /// d(burning)/d(tau) (N/s).
+  double burning_slope(double tau) const;
   /// d(thrust)/d(tau) (N/s) on the piece containing tau; 0 outside the curve.
   double slope(double tau) const;
   /// Integral of the vacuum thrust from 0 to tau (N s), exact for the piecewise-linear curve.
@@ -27,6 +34,7 @@ class ThrustCurve {
   const std::vector<double>& knots() const { return time_; }
 
  private:
+  double last_slope() const;
   std::vector<double> time_, thrust_;
 };
 

@@ -24,13 +24,16 @@ Orbit osculating_orbit(const Eigen::Vector3d& r, const Eigen::Vector3d& v, doubl
 }
 
 VehicleEvents::VehicleEvents(const VehicleSystem& system, VehicleMode& mode,
-                             mission::BreakpointBracket altitudes)
-    : system_(&system), model_(&system.model()), mode_(&mode), altitude_(std::move(altitudes)) {
+                             mission::BreakpointBracket altitudes, bool restart_at_kinks)
+    : system_(&system), model_(&system.model()), mode_(&mode) {
   const VehicleModel& m = *model_;
-  std::vector<double> machs;
-  for (const AeroBody& b : m.aero_bodies)
-    for (double mach : aero::drag_mach_breakpoints(b.aero.geometry())) machs.push_back(mach);
-  mach_ = mission::BreakpointBracket(std::move(machs));
+  if (restart_at_kinks) {
+    altitude_ = std::move(altitudes);
+    std::vector<double> machs;
+    for (const AeroBody& b : m.aero_bodies)
+      for (double mach : aero::drag_mach_breakpoints(b.aero.geometry())) machs.push_back(mach);
+    mach_ = mission::BreakpointBracket(std::move(machs));
+  }
   for (std::size_t k = 0; k < m.motors.size(); ++k) {
     const Motor& mo = m.motors[k];
     if (mo.ignition_after >= 0) {
@@ -256,6 +259,40 @@ void VehicleEvents::jettison(std::size_t e, double t, VehicleState& x) {
   timeline_.push_back({"jettison " + el.name, t, x});
 }
 
+bool VehicleEvents::run_schedule(double t_due, double t, VehicleState& x) {
+  while (next_ < schedule_.size() && schedule_[next_].t <= t_due) {
+    const Scheduled s = schedule_[next_++];
+    const std::size_t k = static_cast<std::size_t>(s.index);
+    if (s.kind == ignition) {
+      --pending_ignitions_;
+      mode_->burning[k] = true;
+      mode_->ignited_at[k] = s.t;
+      if (model_->motors[k].ignition_after >= 0) schedule_burn(k, s.t);
+      timeline_.push_back({"ignition " + model_->motors[k].spec.name, t, x});
+    } else if (s.kind == cutoff) {
+      cut_off(k, t, x);
+    } else if (s.kind == jettison_kind) {
+      jettison(k, t, x);
+    } else if (s.kind == guidance_kind) {
+      if (!guidance_step(t, x)) return false;
+    } else if (s.kind == guided_cutoff_kind) {
+      guided_cutoff(t, x);
+    } else if (s.kind == failure_kind) {
+      apply_failure(t, x);
+      if (mode_->broken_up) {
+        timeline_.push_back({"breakup", t, x});
+        return false;
+      }
+      if (g(fts, t, x) < 0.0) {  // a tumble's rate jump past the limit: no crossing to find
+        mode_->broken_up = terminated_ = true;
+        timeline_.push_back({"flight termination", t, x});
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 propagation::EventAction VehicleEvents::action(int i, double t, VehicleState& x) {
   using propagation::EventAction;
   switch (i) {
@@ -281,40 +318,9 @@ propagation::EventAction VehicleEvents::action(int i, double t, VehicleState& x)
       terminated_ = true;
       timeline_.push_back({"flight termination", t, x});
       return EventAction::stop;
-    case schedule: {
-      const double t_due = schedule_[next_].t;
-      while (next_ < schedule_.size() && schedule_[next_].t <= t_due) {
-        const Scheduled s = schedule_[next_++];
-        const std::size_t k = static_cast<std::size_t>(s.index);
-        if (s.kind == ignition) {
-          --pending_ignitions_;
-          mode_->burning[k] = true;
-          mode_->ignited_at[k] = s.t;
-          if (model_->motors[k].ignition_after >= 0) schedule_burn(k, s.t);
-          timeline_.push_back({"ignition " + model_->motors[k].spec.name, t, x});
-        } else if (s.kind == cutoff) {
-          cut_off(k, t, x);
-        } else if (s.kind == jettison_kind) {
-          jettison(k, t, x);
-        } else if (s.kind == guidance_kind) {
-          if (!guidance_step(t, x)) return EventAction::stop;
-        } else if (s.kind == guided_cutoff_kind) {
-          guided_cutoff(t, x);
-        } else if (s.kind == failure_kind) {
-          apply_failure(t, x);
-          if (mode_->broken_up) {
-            timeline_.push_back({"breakup", t, x});
-            return EventAction::stop;
-          }
-          if (g(fts, t, x) < 0.0) {  // a tumble's rate jump past the limit: no crossing to find
-            mode_->broken_up = terminated_ = true;
-            timeline_.push_back({"flight termination", t, x});
-            return EventAction::stop;
-          }
-        }
-      }
+    case schedule:
+      if (!run_schedule(schedule_[next_].t, t, x)) return EventAction::stop;
       break;
-    }
     default: {
       const std::size_t k = static_cast<std::size_t>(i - kFixed);
       x[kPropellant + model_->motors[k].tank] = 0.0;
@@ -322,6 +328,9 @@ propagation::EventAction VehicleEvents::action(int i, double t, VehicleState& x)
       break;
     }
   }
+  // Entries due by now run with this event (a depletion located a hair past a scheduled time):
+  // their own crossing lies behind the restart, where no sign change would show it.
+  if (next_ < schedule_.size() && schedule_[next_].t <= t && !run_schedule(t, t, x)) return EventAction::stop;
   if (all_burned_out()) {
     const dynamics::Environment& env = system_->environment();
     const Orbit o = osculating_orbit(x.segment<3>(dynamics::idx::position), x.segment<3>(dynamics::idx::velocity),

@@ -31,7 +31,10 @@ struct TimelineEntry {
 
 class VehicleEvents {
  public:
-  VehicleEvents(const VehicleSystem& system, VehicleMode& mode, mission::BreakpointBracket altitudes);
+  /// `altitudes` are the kinks of the atmosphere and wind models; with `restart_at_kinks` false
+  /// neither they nor the C_D table's Mach knots are events (propagation::Settings).
+  VehicleEvents(const VehicleSystem& system, VehicleMode& mode, mission::BreakpointBracket altitudes,
+                bool restart_at_kinks);
 
   int count() const { return kFixed + static_cast<int>(model_->motors.size()); }
   int direction(int i) const;
@@ -39,6 +42,8 @@ class VehicleEvents {
   /// The time of the next scheduled event (the stepping loop ends a step on it).
   double next_time() const { return next_ < schedule_.size() ? schedule_[next_].t : kNever; }
   propagation::EventAction action(int i, double t, VehicleState& x);
+  /// Runs the scheduled entries due by t_due at time t; false if the flight stops there.
+  bool run_schedule(double t_due, double t, VehicleState& x);
   void initialize(double t, const VehicleState& x);
 
   bool impacted() const { return impacted_; }

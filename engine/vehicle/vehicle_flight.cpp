@@ -62,7 +62,7 @@ VehicleRunResult fly_vehicle(std::shared_ptr<const dynamics::Environment> env,
   VehicleRunResult out;
   VehicleMode mode = initial_mode(*model);
   const VehicleSystem system(env, model, &mode);
-  VehicleEvents events(system, mode, altitude_breakpoints);
+  VehicleEvents events(system, mode, altitude_breakpoints, settings.integrator.restart_at_kinks);
   events.orbit_perigee_altitude = settings.orbit_perigee_altitude;
   Recorder rec(system, settings.sample_interval, settings.record_history, out.history);
   if (settings.record_history) {

@@ -21,8 +21,8 @@ std::array<mass::PropellantState, kMaxTanks> propellant_states(const VehicleMode
     if (!mode.burning[k]) continue;
     const double tau = t - mode.ignited_at[k];
     const double f = mode.throttle[k] / (m.spec.isp_vacuum * propulsion::kG0);
-    tanks[m.tank].rate -= m.spec.vacuum_thrust(tau) * f;
-    tanks[m.tank].rate_rate -= m.spec.vacuum_thrust.slope(tau) * f;
+    tanks[m.tank].rate -= m.spec.vacuum_thrust.burning(tau) * f;
+    tanks[m.tank].rate_rate -= m.spec.vacuum_thrust.burning_slope(tau) * f;
   }
   return tanks;
 }
@@ -83,8 +83,12 @@ void VehicleSystem::evaluate(const VehicleState& x, double t, VehicleState& dxdt
   double effectiveness = 0.0, vacuum_total = 0.0, flow_total = 0.0;
   for (std::size_t k = 0; k < model.motors.size(); ++k) {
     const Motor& m = model.motors[k];
-    if (!mode.burning[k] || x[kPropellant + m.tank] <= 0.0) continue;
-    const double vac = m.spec.vacuum_thrust(t - mode.ignited_at[k]) * mode.throttle[k];
+    // A motor burns until the depletion event turns it off (VehicleEvents): within a step the
+    // thrust goes on smoothly past an empty tank, as its mass flow does. Cutting it here, on the
+    // sign of the stage's propellant, was a jump no step could straddle, which the error control
+    // met by halving the step towards it (below min_step at rel 1e-11).
+    if (!mode.burning[k]) continue;
+    const double vac = m.spec.vacuum_thrust.burning(t - mode.ignited_at[k]) * mode.throttle[k];
     if (vac <= 0.0) continue;
     const double thrust = propulsion::thrust_magnitude(vac, fc.pressure, m.spec.exit_area);
     const Eigen::Vector3d dir =

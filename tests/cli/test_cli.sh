@@ -13,6 +13,21 @@ check "unknown command exits non-zero" "! $fp fly >/dev/null 2>&1"
 check "validate ok" "$fp validate $src/configs/ballistic-sounding.yaml | grep -q ': ok'"
 check "simulate prints apogee and impact" "$fp simulate $src/configs/ballistic-sounding.yaml --out $tmp/b.h5 > $tmp/out.txt && grep -q apogee $tmp/out.txt && grep -q impact $tmp/out.txt"
 check "HDF5 has history, events, config" "h5ls -r $tmp/b.h5 | grep -q '/history/quaternion' && h5ls -r $tmp/b.h5 | grep -q '/events/name' && h5dump -a /config/yaml $tmp/b.h5 | grep -q ballistic-sounding"
+# integrator.restart_at_kinks=false steps over the US76 and wind knots: fewer evaluations, the
+# impact point within 1 cm of the restarted flight at the config's rel 1e-10 (1.5 mm here).
+kinks() {
+  $fp simulate $src/configs/ballistic-sounding.yaml --set integrator.restart_at_kinks=false --out $tmp/bk.h5 > $tmp/bk.txt || return 1
+  /usr/bin/python3 - $tmp/b.h5 $tmp/bk.h5 $tmp/out.txt $tmp/bk.txt <<'PY'
+import re, sys
+import h5py, numpy as np
+a, b = (h5py.File(p, "r")["events/position_g"][-1] for p in sys.argv[1:3])
+ra, rb = (int(re.search(r"(\d+) right-hand-side", open(p).read()).group(1)) for p in sys.argv[3:5])
+print("kinks stepped over: %d -> %d RHS, impact moved %.2g m" % (ra, rb, np.linalg.norm(a - b)))
+assert rb < ra and np.linalg.norm(a - b) < 0.01
+PY
+}
+check "restart_at_kinks: false steps over the models' kinks" kinks
+check "restart_at_kinks must be a boolean" "! $fp simulate $src/configs/ballistic-sounding.yaml --set integrator.restart_at_kinks=3 --out $tmp/bk2.h5 2> $tmp/err.txt && grep -q 'restart_at_kinks' $tmp/err.txt"
 check "units are attributes" "h5dump -a /history/altitude/units $tmp/b.h5 | grep -q '\"m\"'"
 sed 's/^  mass: 1200 /  mass: -3   /' $src/configs/ballistic-sounding.yaml > $tmp/bad.yaml
 line=$(grep -n '^  mass: -3' $tmp/bad.yaml | cut -d: -f1)

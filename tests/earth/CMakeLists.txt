@@ -1,1 +1,1 @@
-fp_test(test_earth SOURCES test_ellipsoid.cpp LIBS fp_earth)
+fp_test(test_earth SOURCES test_ellipsoid.cpp test_geodetic_point.cpp LIBS fp_earth)

@@ -143,3 +143,17 @@ TEST_CASE("evaluation does not allocate, and checks its inputs") {
   CHECK_THROWS_AS(a.evaluate(s), std::domain_error);
   CHECK_THROWS_AS(a.set_attached(99, true), std::out_of_range);
 }
+
+TEST_CASE("detaching and re-attaching parts gives the assembly's moments back (the fixed parts' sum is re-formed)") {
+  const TestVehicle v;
+  const Assembly whole = v.assembly();
+  Assembly a = whole;
+  const auto s = states(v, {0.7, 0.9, 1.0, 0.4, 0.5, 0.6, 0.3});
+  for (std::size_t i = 0; i < a.components().size(); i += 2) a.set_attached(i, false);
+  CHECK(a.evaluate(s).mass < whole.evaluate(s).mass);
+  for (std::size_t i = 0; i < a.components().size(); i += 2) a.set_attached(i, true);
+  const MassState m = a.evaluate(s), ref = whole.evaluate(s);
+  CHECK(std::abs(m.mass - ref.mass) <= 1e-12 * ref.mass);
+  CHECK((m.cm - ref.cm).norm() <= 1e-12 * 38.0);
+  CHECK((m.inertia - ref.inertia).cwiseAbs().maxCoeff() <= 1e-12 * ref.inertia.cwiseAbs().maxCoeff());
+}

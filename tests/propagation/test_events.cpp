@@ -173,3 +173,51 @@ TEST_CASE("the end time stops the run exactly") {
     CHECK(out.x[0] == Approx(-0.5 * kG * 3.3 * 3.3).epsilon(1e-10));
   }
 }
+
+namespace {
+/// A stiff first-order lag tracking a slow command, as the TVC actuator (time constant tau)
+/// follows the autopilot: y' = (cos t - y) / tau. Closed form for y(0) = 1.
+struct Lag {
+  double tau = 0.1;
+  void operator()(const State2& x, State2& d, double t) const {
+    d[0] = (std::cos(t) - x[0]) / tau;
+    d[1] = 0.0;
+  }
+  double exact(double t) const {
+    const double k = 1.0 / tau, c = k * k / (1.0 + k * k);
+    return c * (std::cos(t) + std::sin(t) / k) + (1.0 - c) * std::exp(-k * t);
+  }
+};
+}  // namespace
+
+TEST_CASE("dopri5 where stability bounds the step: few rejected steps, and the closed form") {
+  // The explicit stepper's step is bound near 3.3 tau; odeint's I controller grew it past the
+  // bound and had a third of the steps rejected (8.4 RHS a step on the Delta II sweep); the PI
+  // controller holds it below (6 RHS an accepted step, FSAL, when none is rejected).
+  const Lag lag;
+  Settings s;
+  s.rel_tol = 1e-7;
+  s.abs_tol = 1e-4;
+  s.max_step = 5.0;
+  Levels none;
+  NullObserver obs;
+  const auto out = propagate(lag, none, obs, State2(1.0, 0.0), 0.0, 200.0, s);
+  REQUIRE(out.status == Status::completed);
+  CHECK(std::abs(out.x[0] - lag.exact(200.0)) < s.abs_tol);  // a damped lag: the local error bound
+  const double per_step = static_cast<double>(out.rhs_evaluations) / static_cast<double>(out.steps);
+  // The same problem under odeint's own dense-output dopri5 (its I controller), step by step.
+  std::int64_t rhs = 0, steps = 0;
+  auto counted = [&](const State2& x, State2& d, double t) { ++rhs; lag(x, d, t); };
+  auto dense = odeint::make_dense_output(s.abs_tol, s.rel_tol, s.max_step,
+                                         odeint::runge_kutta_dopri5<State2, double, State2, double,
+                                                                    odeint::vector_space_algebra>());
+  dense.initialize(State2(1.0, 0.0), 0.0, s.initial_step);
+  while (dense.current_time() < 200.0) {
+    dense.do_step(std::ref(counted));
+    ++steps;
+  }
+  const double i_per_step = static_cast<double>(rhs) / static_cast<double>(steps);
+  INFO("PI: " << out.steps << " steps, " << per_step << " RHS a step; I: " << steps << " steps, " << i_per_step);
+  CHECK(per_step < 6.6);
+  CHECK(out.rhs_evaluations < rhs);
+}

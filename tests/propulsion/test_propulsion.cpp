@@ -49,3 +49,16 @@ TEST_CASE("moment of an offset and of a gimballed nozzle (thesis Eq. 2-44) by ha
   const Eigen::Vector3d my = moment_about({-22.0, 0.0, 0.0}, cm, t * gimballed_axis(Eigen::Vector3d::UnitX(), 0.0, d));
   CHECK(my.z() == Approx(-12.0 * t * std::sin(d)));
 }
+
+TEST_CASE("a burning motor's thrust runs on along the curve's last piece past its end, never below 0") {
+  const ThrustCurve tail({0.0, 10.0, 12.0}, {1000.0, 1000.0, 400.0});  // tails off at -300 N/s
+  CHECK(tail.burning(11.0) == tail(11.0));
+  CHECK(tail(12.5) == 0.0);
+  CHECK(tail.burning(12.5) == Approx(250.0));
+  CHECK(tail.burning_slope(12.5) == Approx(-300.0));
+  CHECK(tail.burning(20.0) == 0.0);
+  CHECK(tail.burning_slope(20.0) == 0.0);
+  const ThrustCurve flat = ThrustCurve::constant(5000.0, 60.0);
+  CHECK(flat.burning(60.0 + 1e-9) == 5000.0);  // continuous across the end: no jump to straddle
+  CHECK(flat.burning_slope(61.0) == 0.0);
+}

@@ -1,8 +1,8 @@
-"""Impact error of the dropped elements and the fragments of a campaign against a reference run
-of the same campaign (the same runs, the vehicle flown alike, only these bodies' integrator
-tighter): bodies matched by (run, body_id), the error the distance between the ECEF impact
-points. Prints, per body kind, the matched count, the bodies that impact in one file only, and
-the median, 99th percentile and largest error in metres.
+"""Impact error of each body kind of a campaign (the vehicle intact, the dropped elements, the
+fragments) against a reference run of the same campaign (the same runs, flown tighter): bodies
+matched by (run, body_id), the error the distance between the ECEF impact points. Prints, per
+body kind, the matched count, the bodies that impact in one file only, and the median, 99th
+percentile and largest error in metres.
 Usage: impact_errors.py REFERENCE.h5 CANDIDATE.h5 [LABEL]"""
 import sys
 
@@ -21,7 +21,8 @@ def impacts(path):
 
 def main(ref_path, cand_path, label=""):
     ref, cand = impacts(ref_path), impacts(cand_path)
-    for kind in ("element", "fragment"):
+    kinds = sorted({v[0] for v in ref.values()} | {v[0] for v in cand.values()})
+    for kind in kinds:
         r = {k: v[1] for k, v in ref.items() if v[0] == kind}
         c = {k: v[1] for k, v in cand.items() if v[0] == kind}
         common = sorted(set(r) & set(c))

@@ -9,11 +9,10 @@
 #include "cli/safe_output.hpp"
 #include "cli/campaign_setup.hpp"
 #include "cli/commands.hpp"
+#include "cli/history_flights.hpp"
 #include "cli/options.hpp"
 #include "config/campaign_config.hpp"
-#include "mission/iip.hpp"
 #include "output/campaign_file.hpp"
-#include "output/campaign_histories.hpp"
 #include "output/h5_errors.hpp"
 #include "scenarios/campaign_runner.hpp"
 #include "scenarios/journal_lock.hpp"
@@ -43,50 +42,6 @@ std::string campaign_key(const std::string& spec, const std::string& mission, st
   char b[20];
   std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
   return b;
-}
-
-/// The nominal trajectory with its IIP trace, and the whole flight of the selected runs, each
-/// re-flown from (seed, run) and checked against the record the campaign kept.
-void record_histories(const std::string& out, const config::RecordSpec& rs, const scenarios::CampaignContext& ctx,
-                      const std::string& journal, const std::map<std::uint64_t, scenarios::JournalIndex::Entry>& index) {
-  output::quiet_hdf5();
-  try {
-    H5::H5File f(out, H5F_ACC_RDWR);
-    if (rs.nominal) {
-      scenarios::CampaignContext nominal = ctx;
-      nominal.dispersions = {};
-      scenarios::FailureMode none;
-      none.name = "nominal";
-      nominal.failures.modes = {none};
-      scenarios::RunFlight flight;
-      scenarios::fly_run(nominal, 0, &flight, rs.sample_interval);
-      const mission::IipSolver iip(*flight.environment, ctx.integrator);
-      output::IipTrace trace;
-      for (const auto& s : flight.vehicle.history) {
-        const mission::InstantaneousImpact hit =
-            iip(s.t, s.x.segment<3>(dynamics::idx::position), s.x.segment<3>(dynamics::idx::velocity));
-        trace.time.push_back(s.t);
-        trace.latitude.push_back(hit.lands ? hit.point.latitude : NAN);
-        trace.longitude.push_back(hit.lands ? hit.point.longitude : NAN);
-        trace.impact_time.push_back(hit.lands ? hit.time : NAN);
-      }
-      output::write_nominal(f, flight, trace);
-    }
-    std::map<std::uint64_t, scenarios::JournalIndex::Entry> selected;
-    for (const auto& [id, entry] : index)
-      if (rs.selected(id)) selected.emplace(id, entry);
-    scenarios::for_each_record(journal, selected, [&](const scenarios::RunRecord& rec) {
-      const std::uint64_t id = rec.run;
-      scenarios::RunFlight flight;
-      const scenarios::RunRecord again = scenarios::fly_run(ctx, id, &flight, rs.sample_interval);
-      const bool same = scenarios::same_outcome(again, rec);
-      if (!same) std::fprintf(stderr, "warning: run %llu re-flown for its history differs from its record\n",
-                              static_cast<unsigned long long>(id));
-      output::write_run_history(f, again, flight, {rs.vehicle, rs.elements, rs.fragments}, same);
-    });
-  } catch (const H5::Exception& e) {
-    throw std::runtime_error(out + ": cannot add the histories (" + e.getDetailMsg() + ")");
-  }
 }
 
 /// The probability model, its phases (cumulative failure probability) and strata, per mode.
@@ -233,6 +188,14 @@ int run(const std::vector<std::string>& args) {
   const std::uint64_t hdf5_failures = output::hdf5_failures();
   scenarios::InsertionStats insertion;
   try {
+    // The histories fly while the tables are written (the records of their runs read first).
+    std::map<std::uint64_t, scenarios::JournalIndex::Entry> selected_index;
+    for (const auto& [id, entry] : index)
+      if (spec.record.selected(id)) selected_index.emplace(id, entry);
+    std::vector<scenarios::RunRecord> selected;
+    scenarios::for_each_record(journal_path, selected_index, [&](const scenarios::RunRecord& r) { selected.push_back(r); });
+    HistoryFlights histories(spec.record, ctx, std::move(selected), ro.threads);
+    histories.start();
     output::write_campaign(partial, h, index.size(), [&](const std::function<void(const scenarios::RunRecord&)>& f) {
       scenarios::for_each_record(journal_path, index, [&](const scenarios::RunRecord& r) {
         insertion.add(r);
@@ -241,7 +204,7 @@ int run(const std::vector<std::string>& args) {
     });
     insertion.finish();
     output::write_insertion(partial, insertion);
-    record_histories(partial, spec.record, ctx, journal_path, index);
+    histories.write(partial);
   } catch (const std::exception&) {
     std::remove(partial.c_str());  // the journal holds every run: a --resume writes the file again
     throw;

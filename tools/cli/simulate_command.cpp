@@ -76,9 +76,9 @@ int simulate_launch(const vehicle::LaunchSpec& launch, const config::Document& d
   std::printf("event timeline:\n");
   for (const auto& e : run.timeline) {
     const dynamics::FlightConditions fc = dynamics::flight_conditions(*env, e.t, e.x);
-    const Eigen::Vector3d v_ned = earth::Ellipsoid::ned_from_ecef(fc.geodetic.latitude, fc.geodetic.longitude) * fc.v_g;
+    const Eigen::Vector3d v_ned = fc.geodetic.ned_from_ecef() * fc.v_g;
     std::printf("  %-26s t = %8.2f s  lat %+9.4f  lon %+10.4f  alt %10.1f m  speed %7.1f m/s  fpa %+6.1f deg\n",
-                e.name.c_str(), e.t, fc.geodetic.latitude * kDeg, fc.geodetic.longitude * kDeg, fc.geodetic.altitude,
+                e.name.c_str(), e.t, fc.geodetic.latitude() * kDeg, fc.geodetic.longitude() * kDeg, fc.geodetic.altitude,
                 v_ned.norm(), v_ned.norm() > 0 ? std::asin(-v_ned.z() / v_ned.norm()) * kDeg : 0.0);
     if (e.name == "orbit" || (&e == &run.timeline.back() && !run.impacted)) {
       const vehicle::Orbit o = vehicle::osculating_orbit(fc.r_i, fc.v_i, gravity::gm(env->gravity), env->earth.equatorial_radius());
@@ -91,7 +91,7 @@ int simulate_launch(const vehicle::LaunchSpec& launch, const config::Document& d
     const dynamics::FlightConditions fc = dynamics::flight_conditions(*env, last.t, last.x);
     std::printf("  %-26s t = %8.2f s  lat %+9.4f  lon %+10.4f  speed %7.1f m/s  (separated at %.1f s, %.0f kg)\n",
                 (d.run.impacted ? "impact " + d.name : last.name + " " + d.name).c_str(), last.t,
-                fc.geodetic.latitude * kDeg, fc.geodetic.longitude * kDeg, fc.v_g.norm(), d.separation.t,
+                fc.geodetic.latitude() * kDeg, fc.geodetic.longitude() * kDeg, fc.v_g.norm(), d.separation.t,
                 d.separation.mass.mass);
   }
   std::printf("status %s%s%s; %lld steps, %lld right-hand-side evaluations (vehicle and debris), %.1f ms\n",

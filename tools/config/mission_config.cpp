@@ -191,6 +191,7 @@ propagation::Settings integrator_section(std::optional<MapReader> om, propagatio
   s.fixed_step = m.number_or("fixed_step", s.fixed_step, Range::positive());
   s.min_step = m.number_or("min_step", s.min_step, Range::positive());
   s.max_steps = m.integer_or("max_steps", s.max_steps, 1, 100'000'000);
+  s.restart_at_kinks = m.boolean_or("restart_at_kinks", s.restart_at_kinks);
   if (s.min_step >= s.max_step) m.fail("min_step", "must be smaller than max_step");
   m.finish();
   return s;

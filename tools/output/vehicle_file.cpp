@@ -29,15 +29,15 @@ void write_vehicle_flight(H5::Group& f, const dynamics::Environment& env, const 
     for (const auto& s : hist) {
       const vehicle::VehicleDiagnostics& d = s.diagnostics;
       t.push_back(s.t);
-      lat.push_back(d.fc.geodetic.latitude * kDeg);
-      lon.push_back(d.fc.geodetic.longitude * kDeg);
+      lat.push_back(d.fc.geodetic.latitude() * kDeg);
+      lon.push_back(d.fc.geodetic.longitude() * kDeg);
       alt.push_back(d.fc.geodetic.altitude);
       mach.push_back(d.fc.mach);
       q.push_back(d.fc.dynamic_pressure);
       alpha.push_back(d.fc.alpha * kDeg);
       talpha.push_back(d.fc.total_alpha * kDeg);
       const Eigen::Vector3d v_ned =
-          earth::Ellipsoid::ned_from_ecef(d.fc.geodetic.latitude, d.fc.geodetic.longitude) * d.fc.v_g;
+          d.fc.geodetic.ned_from_ecef() * d.fc.v_g;
       speed.push_back(v_ned.norm());
       fpa.push_back(v_ned.norm() > 0 ? std::asin(-v_ned.z() / v_ned.norm()) * kDeg : 0.0);
       massv.push_back(d.mass.mass);
@@ -95,8 +95,8 @@ void write_vehicle_flight(H5::Group& f, const dynamics::Environment& env, const 
       const dynamics::FlightConditions fc = dynamics::flight_conditions(env, e.t, e.x);
       names.push_back(e.name);
       tt.push_back(e.t);
-      tlat.push_back(fc.geodetic.latitude * kDeg);
-      tlon.push_back(fc.geodetic.longitude * kDeg);
+      tlat.push_back(fc.geodetic.latitude() * kDeg);
+      tlon.push_back(fc.geodetic.longitude() * kDeg);
       talt.push_back(fc.geodetic.altitude);
       tspeed.push_back(fc.v_g.norm());
     }
@@ -122,8 +122,8 @@ void write_body_history(H5::Group& b, const dynamics::Environment& env, const mi
   for (const auto& s : run.history) {
     const dynamics::FlightConditions fc = dynamics::flight_conditions(env, s.t, s.x);
     bt.push_back(s.t);
-    blat.push_back(fc.geodetic.latitude * kDeg);
-    blon.push_back(fc.geodetic.longitude * kDeg);
+    blat.push_back(fc.geodetic.latitude() * kDeg);
+    blon.push_back(fc.geodetic.longitude() * kDeg);
     balt.push_back(fc.geodetic.altitude);
     speed.push_back(fc.v_g.norm());
     append<4>(quat, s.x.segment<4>(dynamics::idx::quaternion).normalized());
