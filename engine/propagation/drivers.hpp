@@ -31,8 +31,10 @@ class StepCollapse : public std::runtime_error {
 /// 0.9, factors in [0.2, 10]) in place of odeint's I controller, through odeint's StepAdjuster
 /// interface. Where stability rather than accuracy bounds the step (the TVC actuator's 0.1 s
 /// lag bounds dopri5 to ~0.33 s, the stability boundary over 10 /s), the I controller grows the
-/// step past the boundary and had a third of the vehicle's steps rejected; the PI controller
-/// holds it below. After a rejection the next step does not grow.
+/// step past the boundary and has it rejected; the PI controller holds it nearer (on a lag
+/// alone, tests/propagation: 6.3 evaluations a step against 6.9; on the Delta II sweep 3 % of
+/// the vehicle's evaluations, most of its rejected steps being the first after a restart,
+/// propagate.hpp). After a rejection the next step does not grow.
 class PiStepAdjuster {
  public:
   explicit PiStepAdjuster(double max_dt) : max_dt_(max_dt) {}
