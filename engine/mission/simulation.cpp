@@ -136,7 +136,9 @@ RunResult fly(const Simulation& sim, bool record_history, double t0) {
                       kinks ? sim.mach_breakpoints : BreakpointBracket());
   Recorder rec(events, t0, sim.sample_interval, record_history, out);
   if (record_history) {
-    out.history.reserve(static_cast<std::size_t>(std::min((sim.t_end - t0) / sim.sample_interval, 1e6)) + 2);
+    // A start, not the bound: t_end is a debris flight's 4 x max_time, hours of samples that a
+    // fall of minutes never fills (3 MB a dropped element, reserved and unused).
+    out.history.reserve(static_cast<std::size_t>(std::min((sim.t_end - t0) / sim.sample_interval, 1024.0)) + 2);
     out.history.push_back({t0, sim.x0});
   }
   out.events.push_back({"start", t0, sim.x0});

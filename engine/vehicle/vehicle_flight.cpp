@@ -66,7 +66,7 @@ VehicleRunResult fly_vehicle(std::shared_ptr<const dynamics::Environment> env,
   events.orbit_perigee_altitude = settings.orbit_perigee_altitude;
   Recorder rec(system, settings.sample_interval, settings.record_history, out.history);
   if (settings.record_history) {
-    out.history.reserve(static_cast<std::size_t>(std::min(settings.max_time / settings.sample_interval, 1e6)) + 2);
+    out.history.reserve(static_cast<std::size_t>(std::min(settings.max_time / settings.sample_interval, 1024.0)) + 2);
     out.history.push_back({0.0, x0, system.diagnose(x0, 0.0)});
   }
   const auto o = propagation::propagate(system, events, rec, x0, 0.0, settings.max_time, settings.integrator);

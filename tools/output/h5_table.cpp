@@ -17,7 +17,11 @@ H5::DataSet create(H5::Group& g, const std::string& name, const H5::DataType& ty
   props.setDeflate(4);
   // A damaged chunk is an error on reading, not wrong numbers (HDF5 checksums fixed-size data only).
   if (type.getClass() != H5T_STRING) props.setFletcher32();
-  return g.createDataSet(name, type, H5::DataSpace(rank, dims, max), props);
+  // Rows are written a whole chunk at a time and never read back while writing: no chunk
+  // cache (HDF5 keeps up to 1 MiB of every dataset's chunks otherwise, 19 MB at 3 000 runs).
+  H5::DSetAccPropList access;
+  access.setChunkCache(H5D_CHUNK_CACHE_NSLOTS_DEFAULT, 0, H5D_CHUNK_CACHE_W0_DEFAULT);
+  return g.createDataSet(name, type, H5::DataSpace(rank, dims, max), props, access);
 }
 
 }  // namespace
