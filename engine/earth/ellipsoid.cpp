@@ -91,12 +91,7 @@ Eigen::Vector3d Ellipsoid::to_ecef(const Geodetic& g) const {
 }
 
 Eigen::Matrix3d Ellipsoid::ned_from_ecef(double lat, double lon) {
-  const double sl = std::sin(lat), cl = std::cos(lat), so = std::sin(lon), co = std::cos(lon);
-  Eigen::Matrix3d c;
-  c << -sl * co, -sl * so, cl,  //
-      -so, co, 0.0,             //
-      -cl * co, -cl * so, -sl;
-  return c;
+  return GeodeticPoint{std::sin(lat), std::cos(lat), std::sin(lon), std::cos(lon), 0.0}.ned_from_ecef();
 }
 
 Geodetic thesis_geodetic(const Eigen::Vector3d& r, double a, double e2) {

@@ -43,7 +43,7 @@ class Ellipsoid {
 
   double equatorial_radius() const { return a_; }
   double flattening() const { return f_; }
-  double eccentricity_squared() const { return f_ * (2.0 - f_); }
+  double eccentricity_squared() const { return e2_; }
 
   /// Through GeographicLib::Geocentric::Reverse (the reference conversion).
   Geodetic to_geodetic(const Eigen::Vector3d& ecef) const;

@@ -259,8 +259,8 @@ void VehicleEvents::jettison(std::size_t e, double t, VehicleState& x) {
   timeline_.push_back({"jettison " + el.name, t, x});
 }
 
-bool VehicleEvents::run_schedule(double t_due, double t, VehicleState& x) {
-  while (next_ < schedule_.size() && schedule_[next_].t <= t_due) {
+bool VehicleEvents::run_due(double t, VehicleState& x) {
+  while (next_ < schedule_.size() && schedule_[next_].t <= t) {
     const Scheduled s = schedule_[next_++];
     const std::size_t k = static_cast<std::size_t>(s.index);
     if (s.kind == ignition) {
@@ -318,9 +318,7 @@ propagation::EventAction VehicleEvents::action(int i, double t, VehicleState& x)
       terminated_ = true;
       timeline_.push_back({"flight termination", t, x});
       return EventAction::stop;
-    case schedule:
-      if (!run_schedule(schedule_[next_].t, t, x)) return EventAction::stop;
-      break;
+    case schedule: break;  // the entries due run below
     default: {
       const std::size_t k = static_cast<std::size_t>(i - kFixed);
       x[kPropellant + model_->motors[k].tank] = 0.0;
@@ -328,9 +326,10 @@ propagation::EventAction VehicleEvents::action(int i, double t, VehicleState& x)
       break;
     }
   }
-  // Entries due by now run with this event (a depletion located a hair past a scheduled time):
-  // their own crossing lies behind the restart, where no sign change would show it.
-  if (next_ < schedule_.size() && schedule_[next_].t <= t && !run_schedule(t, t, x)) return EventAction::stop;
+  // Every scheduled entry due by now runs here: at its own crossing (the schedule event, located
+  // just past the entry's time), and with any other event found a hair past it (a depletion),
+  // whose restart would otherwise leave that crossing behind, where no sign change shows it.
+  if (!run_due(t, x)) return EventAction::stop;
   if (all_burned_out()) {
     const dynamics::Environment& env = system_->environment();
     const Orbit o = osculating_orbit(x.segment<3>(dynamics::idx::position), x.segment<3>(dynamics::idx::velocity),

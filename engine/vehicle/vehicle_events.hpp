@@ -42,8 +42,6 @@ class VehicleEvents {
   /// The time of the next scheduled event (the stepping loop ends a step on it).
   double next_time() const { return next_ < schedule_.size() ? schedule_[next_].t : kNever; }
   propagation::EventAction action(int i, double t, VehicleState& x);
-  /// Runs the scheduled entries due by t_due at time t; false if the flight stops there.
-  bool run_schedule(double t_due, double t, VehicleState& x);
   void initialize(double t, const VehicleState& x);
 
   bool impacted() const { return impacted_; }
@@ -60,6 +58,8 @@ class VehicleEvents {
   double orbit_perigee_altitude = 100e3;
 
  private:
+  /// Runs the scheduled entries due by t; false if the flight stops there.
+  bool run_due(double t, VehicleState& x);
   enum Fixed { impact, apogee, altitude_up, altitude_down, mach_up, mach_down, load, schedule, fts, insertion, kFixed };
   enum ScheduledKind {
     corner = 0,  ///< a thrust-curve knot (a restart only)
