@@ -90,6 +90,7 @@ BodyGeometry::BodyGeometry(const BodyShape& s)
 
   reference_diameter_ = s.nose_diameter;
   reference_area_ = kPi * reference_diameter_ * reference_diameter_ / 4.0;
+  nose_wave_factor_ = std::pow(std::atan(0.5 / (s.nose_length / reference_diameter_)), 1.69);
 
   const double r_nose = 0.5 * s.nose_diameter;
   const NoseIntegrals nose = integrate_nose(s.nose_shape, s.nose_length, r_nose);
@@ -156,6 +157,7 @@ BodyGeometry::BodyGeometry(const BodyShape& s)
     const double sum = f.root_chord + f.tip_chord;
     fin_mac_ = (2.0 / 3.0) * (sum - f.root_chord * f.tip_chord / sum);
     fin_sweep_ = std::atan2(f.leading_edge_sweep_length, f.span);
+    cos_fin_sweep_ = std::cos(fin_sweep_);
   } else {
     fins_ = FinSet{};
   }

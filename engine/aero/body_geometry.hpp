@@ -101,6 +101,10 @@ class BodyGeometry {
   /// m, mean aerodynamic chord (2/3)(C_R + C_T - C_R C_T/(C_R + C_T)) (Barrowman Eq. 69).
   double fin_mean_aerodynamic_chord() const noexcept { return fin_mac_; }
   double fin_leading_edge_sweep() const noexcept { return fin_sweep_; }  ///< rad, atan(X_R/S)
+  double cos_fin_leading_edge_sweep() const noexcept { return cos_fin_sweep_; }  ///< 1 without fins
+  /// Bonney's nose factor of the wave drag, (atan(0.5 / (L_N/d)))^1.69 (thesis lines 3541-3557),
+  /// a constant of the shape formed once rather than in every drag evaluation.
+  double nose_wave_factor() const noexcept { return nose_wave_factor_; }
   /// m^2, total wetted area of the fins (both faces of every fin).
   double fin_wetted_area() const noexcept { return 2.0 * fins_.count * fin_area_; }
 
@@ -129,6 +133,8 @@ class BodyGeometry {
   double fin_mid_chord_length_ = 0.0;
   double fin_mac_ = 0.0;
   double fin_sweep_ = 0.0;
+  double cos_fin_sweep_ = 1.0;
+  double nose_wave_factor_ = 0.0;
 };
 
 /// Nose radius at distance x aft of the nose tip, for the shapes above [m]; 0 <= x <= L_N.

@@ -40,7 +40,7 @@ void add_friction_and_fins(const BodyGeometry& body, double mach, double q,
                      jerger_factor(mach, q, body.fin_mean_aerodynamic_chord()) *
                      (2.0 * body.fin_area() / s_ref);
   // Fleeman leading-edge wave drag, blunt edge (sin^2 delta_LE = 1), for M_LE > 1.
-  const double cos_sweep = std::cos(body.fin_leading_edge_sweep());
+  const double cos_sweep = body.cos_fin_leading_edge_sweep();
   const double m_le = mach * cos_sweep;
   if (m_le > kTransonicStart && f.thickness > 0.0) {
     out.fin_wave = transonic_fade(m_le) * f.count * stagnation_pressure_coefficient(std::max(m_le, 1.0)) *
@@ -75,9 +75,8 @@ ZeroLiftDrag zero_lift_drag(const BodyGeometry& body, double mach, double dynami
 
   // Wave drag, thesis lines 3541-3557 (Bonney) for M >= 1, faded in below M = 1.
   if (m > kTransonicStart) {
-    const double nose_fineness = body.nose_length() / body.reference_diameter();
     const double ms = std::max(m, 1.0);
-    out.wave = transonic_fade(m) * (1.59 + 1.83 / (ms * ms)) * std::pow(std::atan(0.5 / nose_fineness), 1.69);
+    out.wave = transonic_fade(m) * (1.59 + 1.83 / (ms * ms)) * body.nose_wave_factor();
   }
 
   // Base drag, thesis lines 3559-3589: 0.25/M (M > 1), 0.12 + 0.13 M^2 (M <= 1), times
@@ -105,7 +104,7 @@ ZeroLiftDrag tail_first_drag(const BodyGeometry& body, double mach,
 std::array<double, 4> drag_mach_breakpoints(const BodyGeometry& body) noexcept {
   double fin = 1.0;
   if (body.has_fins() && body.fins().thickness > 0.0) {
-    fin = 1.0 / std::cos(body.fin_leading_edge_sweep());
+    fin = 1.0 / body.cos_fin_leading_edge_sweep();
   }
   return {kTransonicStart, 1.0, kTransonicStart * fin, fin};
 }

@@ -11,9 +11,11 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <thread>
 
 #include "config/campaign_config.hpp"
 #include "config/config_error.hpp"
+#include "config/launch_config.hpp"
 #include "config/overrides.hpp"
 #include "scenarios/run_flight.hpp"
 
@@ -150,6 +152,66 @@ TEST_CASE("a run whose draw the mission refuses is recorded as failed, with the 
   REQUIRE(r.dispersed.size() == 1);
   CHECK(r.dispersed[0] == scenarios::draw_values(c.dispersions, c.seed, 0)[0]);
   CHECK(r.dispersed[0] < 0.0);
+}
+
+TEST_CASE("a dispersed mission read from a pooled tree equals a fresh parse, whatever the tree held before") {
+  // The runs' rebuilds share scanned trees (a pool, any thread): each must give what reading the
+  // file with the run's values set gives, after any other runs, a refused draw among them, and
+  // on two threads at once.
+  const config::CampaignSpec c = config::load_campaign(campaign_file("pool", R"(  dispersions:
+    - {key: "vehicle.elements[first_stage].motor.isp", relative: {normal: [0, 0.01]}}
+    - {key: "vehicle.elements[first_stage].parts[0].shell.mass", relative: {normal: [0, 0.02]}}
+    - {key: environment.atmosphere.density_scale, value: {truncated_normal: [1, 0.1, 0.8, 1.2]}}
+)"));
+  const std::string path = std::string(FOOTPRINT_SOURCE_DIR) + "/configs/delta2-ascent.yaml";
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto fresh = [&](const std::vector<double>& v) {
+    std::vector<std::string> o;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      char b[40];
+      std::snprintf(b, sizeof b, "=%.17g", v[k]);
+      o.push_back(c.dispersions.keys[k].dispersion.key_path + b);
+    }
+    config::ParseOptions options;
+    options.dispersed = true;
+    return config::parse_launch(text, path, FOOTPRINT_SOURCE_DIR "/configs", o, nullptr, options);
+  };
+  // (The fresh parse lacks the campaign's fixed loads, the nominal propellant of each motor the
+  // file leaves to its burn; those are held to the nominal's instead.)
+  auto same = [&](const vehicle::LaunchSpec& a, const vehicle::LaunchSpec& b) {
+    bool ok = a.mission.environment.atmosphere.density_scale == b.mission.environment.atmosphere.density_scale &&
+              a.vehicle.motors.size() == b.vehicle.motors.size() && a.vehicle.elements.size() == b.vehicle.elements.size();
+    for (std::size_t m = 0; ok && m < a.vehicle.motors.size(); ++m)
+      ok = a.vehicle.motors[m].spec.isp_vacuum == b.vehicle.motors[m].spec.isp_vacuum &&
+           a.vehicle.motors[m].propellant_mass == c.mission.vehicle.motors[m].propellant_mass;
+    // The structure: the stack's mass moments with its tanks empty.
+    const std::vector<mass::PropellantState> empty(a.vehicle.stack.tank_count());
+    return ok && a.vehicle.stack.tank_count() == b.vehicle.stack.tank_count() &&
+           a.vehicle.stack.moments(empty).mass == b.vehicle.stack.moments(empty).mass &&
+           a.vehicle.stack.moments(empty).inertia == b.vehicle.stack.moments(empty).inertia;
+  };
+  // Run 3 after the others and after a refused draw (a negative shell mass: the tree goes back
+  // to the pool with the refused value in it, and the next rebuild overwrites it).
+  std::vector<std::pair<std::string, double>> refused;
+  for (const auto& k : c.dispersions.keys) refused.emplace_back(k.dispersion.key_path, k.nominal);
+  refused[1].second = -1.0;
+  CHECK_THROWS(c.dispersions.rebuild(refused));
+  for (std::uint64_t run = 0; run < 8; ++run) {
+    const auto values = scenarios::draw_values(c.dispersions, c.seed, run);
+    const auto pooled = scenarios::disperse(c.dispersions, c.mission, c.seed, run);
+    CHECK(pooled.values == values);
+    CHECK(same(pooled.spec, fresh(values)));
+  }
+  // Two threads rebuilding at once each get their own run's mission.
+  std::vector<vehicle::LaunchSpec> got(40);
+  auto work = [&](std::uint64_t first) {
+    for (std::uint64_t run = first; run < got.size(); run += 2) got[run] = scenarios::disperse(c.dispersions, c.mission, c.seed, run).spec;
+  };
+  std::thread t0(work, 0), t1(work, 1);
+  t0.join();
+  t1.join();
+  for (std::uint64_t run = 0; run < got.size(); run += 7) CHECK(same(got[run], fresh(scenarios::draw_values(c.dispersions, c.seed, run))));
 }
 
 TEST_CASE("correlated draws: the copula's correlation, the marginals kept, refused matrices") {

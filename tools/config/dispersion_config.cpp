@@ -1,13 +1,16 @@
-#include <algorithm>
 #include "config/dispersion_config.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <memory>
+#include <mutex>
 #include <numbers>
 #include <set>
 
 #include "config/config_error.hpp"
 #include "config/launch_config.hpp"
 #include "config/overrides.hpp"
+#include "config/sections.hpp"
 
 namespace fp::config {
 namespace {
@@ -41,15 +44,82 @@ std::vector<std::string> resolved_propellants(const YAML::Node& root, const vehi
 }
 
 /// Re-reads the base mission with some keys set: the same validation as the file's own values.
-struct Rebuilder {
-  std::string text, file, dir;
-  std::vector<std::string> fixed;
-  ParseOptions options;
-  vehicle::LaunchSpec operator()(const std::vector<std::pair<std::string, double>>& values) const {
-    std::vector<std::string> o = fixed;
-    for (const auto& [key, v] : values) o.push_back(key + "=" + exact(v));
-    return parse_launch(text, file, dir, o, nullptr, options);
+/// The text is scanned into a tree once per tree, not once per run: a rebuild (on any of the
+/// campaign's worker threads) takes a tree from the pool, writes the values into its scalars in
+/// place, reads the mission from it and gives it back. Every rebuild writes every dispersed
+/// key, so what a tree held before does not show in a result. (In place: yaml-cpp keeps every
+/// node a tree ever had, so replacing the nodes, as an override does, would grow it each run.)
+class Rebuilder {
+ public:
+  Rebuilder(std::string text, std::string file, std::string dir, std::vector<std::string> fixed)
+      : shared_(std::make_shared<Shared>()) {
+    shared_->text = std::move(text);
+    shared_->file = std::move(file);
+    shared_->dir = std::move(dir);
+    shared_->fixed = std::move(fixed);
   }
+  ParseOptions& options() { return shared_->options; }
+  const std::vector<std::string>& fixed() const { return shared_->fixed; }
+
+  vehicle::LaunchSpec operator()(const std::vector<std::pair<std::string, double>>& values) const {
+    std::unique_ptr<Tree> tree = take(values);
+    for (std::size_t i = 0; i < values.size(); ++i) tree->scalars[i] = exact(values[i].second);
+    vehicle::LaunchSpec spec;
+    try {
+      spec = parse_launch_tree(tree->root, shared_->file, shared_->dir, tree->paths, shared_->options);
+    } catch (...) {
+      give_back(std::move(tree));
+      throw;
+    }
+    give_back(std::move(tree));
+    return spec;
+  }
+
+ private:
+  struct Tree {
+    YAML::Node root;
+    std::vector<std::string> keys, paths;  ///< as asked for; canonical
+    std::vector<YAML::Node> scalars;       ///< the nodes of the keys, in the tree
+  };
+  struct Shared {
+    std::string text, file, dir;
+    std::vector<std::string> fixed;
+    ParseOptions options;
+    std::mutex mutex;
+    std::vector<std::unique_ptr<Tree>> pool;
+  };
+
+  /// A pooled tree for these keys, or a new one.
+  std::unique_ptr<Tree> take(const std::vector<std::pair<std::string, double>>& values) const {
+    std::vector<std::string> keys;
+    for (const auto& kv : values) keys.push_back(kv.first);
+    {
+      const std::lock_guard<std::mutex> lock(shared_->mutex);
+      auto& pool = shared_->pool;
+      for (auto it = pool.begin(); it != pool.end(); ++it)
+        if ((*it)->keys == keys) {
+          std::unique_ptr<Tree> t = std::move(*it);
+          pool.erase(it);
+          return t;
+        }
+    }
+    auto t = std::make_unique<Tree>();
+    t->root = load_document(shared_->text, shared_->file);
+    apply_overrides(t->root, shared_->fixed);
+    for (const auto& [key, v] : values) {
+      t->paths.push_back(apply_overrides(t->root, {key + "=" + exact(v)}).front());
+      const auto found = find_key_path(t->root, t->paths.back());
+      if (!found || !found->first.IsScalar()) throw ConfigError({"--set", 0, 0}, key, "not a number in the mission");
+      t->scalars.push_back(found->first);
+    }
+    t->keys = std::move(keys);
+    return t;
+  }
+  void give_back(std::unique_ptr<Tree> tree) const {
+    const std::lock_guard<std::mutex> lock(shared_->mutex);
+    shared_->pool.push_back(std::move(tree));
+  }
+  std::shared_ptr<Shared> shared_;  // std::function copies its target
 };
 
 std::optional<dispersions::Distribution> optional_distribution(MapReader& m, const std::string& key, double scale) {
@@ -215,11 +285,11 @@ scenarios::DispersionSet read_dispersions(MapReader& c, const Document& doc, con
                                           std::uint64_t seed) {
   scenarios::DispersionSet set;
   YAML::Node root = YAML::Load(doc.text);
-  Rebuilder rebuild{doc.text, doc.file, doc.directory, resolved_propellants(root, mission), {}};
-  rebuild.options.gravity = mission.mission.environment.gravity.coefficients;
-  rebuild.options.gravity_file = mission.mission.environment.gravity.file;
-  rebuild.options.dispersed = true;
-  apply_overrides(root, rebuild.fixed);
+  Rebuilder rebuild{doc.text, doc.file, doc.directory, resolved_propellants(root, mission)};
+  rebuild.options().gravity = mission.mission.environment.gravity.coefficients;
+  rebuild.options().gravity_file = mission.mission.environment.gravity.file;
+  rebuild.options().dispersed = true;
+  apply_overrides(root, rebuild.fixed());
   if (c.has("dispersions")) {
     std::set<std::string> seen;
     c.sequence("dispersions", [&](YAML::Node n, const std::string& path) {

@@ -243,12 +243,8 @@ void resolve_ignitions(const std::vector<PendingIgnition>& pending, vehicle::Veh
   }
 }
 
-}  // namespace
-
-vehicle::LaunchSpec parse_launch(const std::string& text, const std::string& file, const std::string& dir,
-                                 const std::vector<std::string>& overrides, Document* document,
-                                 const ParseOptions& options) {
-  MapReader m = open_document(text, file, dir, overrides, document);
+/// The launch of a document's root map.
+vehicle::LaunchSpec read_launch(MapReader& m, const std::string& dir, const ParseOptions& options) {
   vehicle::LaunchSpec spec;
   read_common_sections(m, spec.mission, dir, options);
   read_pad(m.map("launch"), spec);
@@ -285,6 +281,21 @@ vehicle::LaunchSpec parse_launch(const std::string& text, const std::string& fil
   v.finish();
   m.finish();
   return spec;
+}
+
+}  // namespace
+
+vehicle::LaunchSpec parse_launch(const std::string& text, const std::string& file, const std::string& dir,
+                                 const std::vector<std::string>& overrides, Document* document,
+                                 const ParseOptions& options) {
+  MapReader m = open_document(text, file, dir, overrides, document);
+  return read_launch(m, dir, options);
+}
+
+vehicle::LaunchSpec parse_launch_tree(YAML::Node root, const std::string& file, const std::string& dir,
+                                      const std::vector<std::string>& set_paths, const ParseOptions& options) {
+  MapReader m = open_tree(std::move(root), file, set_paths);
+  return read_launch(m, dir, options);
 }
 
 AnySpec load_any(const std::string& path, const std::vector<std::string>& overrides, Document* document) {

@@ -203,8 +203,7 @@ propagation::Settings read_integrator(std::optional<MapReader> m, const propagat
   return integrator_section(std::move(m), defaults);
 }
 
-MapReader open_document(const std::string& text, const std::string& file, const std::string& dir,
-                        const std::vector<std::string>& overrides, Document* document) {
+YAML::Node load_document(const std::string& text, const std::string& file) {
   check_config_size(text, file);
   YAML::Node root;
   try {
@@ -213,6 +212,17 @@ MapReader open_document(const std::string& text, const std::string& file, const 
     throw ConfigError({file, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg);
   }
   if (!root || root.IsNull()) throw ConfigError({file, 1, 1}, "", "the file is empty; expected a mission map");
+  return root;
+}
+
+MapReader open_tree(YAML::Node root, const std::string& file, const std::vector<std::string>& set_paths) {
+  auto overridden = std::make_shared<std::set<std::string>>(set_paths.begin(), set_paths.end());
+  return MapReader(std::move(root), "", file, overridden);
+}
+
+MapReader open_document(const std::string& text, const std::string& file, const std::string& dir,
+                        const std::vector<std::string>& overrides, Document* document) {
+  YAML::Node root = load_document(text, file);
   const std::vector<std::string> paths = apply_overrides(root, overrides);
   if (document) {
     document->file = file;

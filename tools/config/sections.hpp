@@ -15,6 +15,11 @@ constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
 /// ConfigError unless `text` is within kMaxConfigBytes.
 void check_config_size(const std::string& text, const std::string& file);
 
+/// Parses YAML text (at most kMaxConfigBytes) into its tree, or ConfigError (malformed, empty).
+YAML::Node load_document(const std::string& text, const std::string& file);
+/// The root map reader of a tree from load_document whose keys `set_paths` (canonical key
+/// paths) were set by the program: messages about them name --set, as for an override.
+MapReader open_tree(YAML::Node root, const std::string& file, const std::vector<std::string>& set_paths);
 /// Parses YAML text (at most kMaxConfigBytes), applies the overrides, fills `document`, returns the root map reader.
 MapReader open_document(const std::string& text, const std::string& file, const std::string& dir,
                         const std::vector<std::string>& overrides, Document* document);
