@@ -8,6 +8,12 @@
 // dlon), 0.21 m here; the ellipsoid changes that by O(f), under 1 mm.
 #include <catch2/catch.hpp>
 
+#include <GeographicLib/Geodesic.hpp>
+#include <GeographicLib/GeodesicLine.hpp>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
 #include "analysis/ground_track.hpp"
 #include "samples.hpp"
 
@@ -83,4 +89,44 @@ TEST_CASE("a bent track takes the nearest segment, and bad tracks are rejected")
   CHECK(p.crossrange > 0);
   CHECK_THROWS_AS(track_position({{0, 0}}, {0, 0}), std::invalid_argument);
   CHECK_THROWS_AS(track_position({{0, 0}, {0, 0}}, {0, 0}), std::invalid_argument);
+}
+
+TEST_CASE("the nearest segment of a long track is never skipped: no sample of the track is closer") {
+  // A curved 300-vertex ascent track from the Cape; points up to 800 km off it and past its
+  // ends. Whatever segments the bound skips, the reported foot is at the reported distance and
+  // no point sampled on any segment (every 1/8 of it, by GeographicLib's own geodesics) is
+  // closer, so the skipped ones could not hold the nearest point.
+  const auto& g = GeographicLib::Geodesic::WGS84();
+  std::vector<GeoPoint> track;
+  double lat = 28.5, lon = -80.6, azi = 100.0;
+  for (int k = 0; k < 300; ++k) {
+    track.push_back({lat * deg, lon * deg});
+    double azi2;
+    g.Direct(lat, lon, azi, 10e3, lat, lon, azi2);
+    azi = azi2 + 0.05 * std::sin(k / 20.0);
+  }
+  const GroundTrack t(track);
+  std::uint64_t seed = 12345;
+  auto uniform = [&] { return (seed = seed * 6364136223846793005ull + 1442695040888963407ull) / 18446744073709551616.0; };
+  for (int n = 0; n < 200; ++n) {
+    const GeoPoint& v = track[static_cast<std::size_t>(uniform() * 299)];
+    double plat, plon, azi2;
+    g.Direct(v.latitude / deg, v.longitude / deg, 360 * uniform(), 800e3 * uniform(), plat, plon, azi2);
+    const GeoPoint p{plat * deg, plon * deg};
+    const TrackPosition pos = t.position(p);
+    CHECK(std::abs(pos.crossrange) == Approx(geodesic_distance(p, pos.foot)).margin(1e-6));
+    double nearest_sample = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k + 1 < track.size(); ++k) {
+      double s12, a1, a2;
+      g.Inverse(track[k].latitude / deg, track[k].longitude / deg, track[k + 1].latitude / deg,
+                track[k + 1].longitude / deg, s12, a1, a2);
+      const GeographicLib::GeodesicLine line = g.Line(track[k].latitude / deg, track[k].longitude / deg, a1);
+      for (int j = 0; j <= 8; ++j) {
+        double slat, slon;
+        line.Position(s12 * j / 8, slat, slon);
+        nearest_sample = std::min(nearest_sample, geodesic_distance(p, {slat * deg, slon * deg}));
+      }
+    }
+    CHECK(std::abs(pos.crossrange) <= nearest_sample + 1e-6);
+  }
 }

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/Geodesic.hpp>
 
 namespace fp::analysis {
@@ -41,6 +42,14 @@ Foot nearest_on(const GeographicLib::GeodesicLine& line, const GeoPoint& p, doub
   return f;
 }
 
+/// ECEF point of p on the WGS84 ellipsoid (height 0), m.
+Eigen::Vector3d surface_point(const GeoPoint& p) {
+  const auto& e = GeographicLib::Geocentric::WGS84();
+  double x, y, z;
+  e.Forward(p.latitude / deg, p.longitude / deg, 0.0, x, y, z);
+  return {x, y, z};
+}
+
 }  // namespace
 
 GroundTrack::GroundTrack(const std::vector<GeoPoint>& vertices) {
@@ -57,11 +66,13 @@ GroundTrack::GroundTrack(const std::vector<GeoPoint>& vertices) {
   }
   if (segments_.empty()) throw std::invalid_argument("GroundTrack: needs two distinct vertices");
   ends_.push_back(vertices[segments_.back().index + 1]);
+  for (const GeoPoint& e : ends_) end_points_.push_back(surface_point(e));
 }
 
 TrackPosition GroundTrack::position(const GeoPoint& p) const {
-  std::vector<double> to_end(ends_.size());
-  for (std::size_t k = 0; k < ends_.size(); ++k) to_end[k] = geodesic_distance(p, ends_[k]);
+  const Eigen::Vector3d at = surface_point(p);
+  std::vector<double> to_end(ends_.size());  // chords: lower bounds of the geodesic distances
+  for (std::size_t k = 0; k < ends_.size(); ++k) to_end[k] = (end_points_[k] - at).norm();
   TrackPosition best;
   double best_distance = std::numeric_limits<double>::infinity();
   const double inf = std::numeric_limits<double>::infinity();

@@ -32,7 +32,10 @@ class GroundTrack {
   /// p, alpha the angle between the track and the direction to p) until it is below 1 um. The
   /// first segment extends backwards and the last forwards, so points before the start have
   /// negative downrange and points past the end more than the track length. Segments that the
-  /// triangle inequality (d_a + d_b - L) / 2 puts beyond the best so far are skipped.
+  /// triangle inequality (d_a + d_b - L) / 2 puts beyond the best so far are skipped, with the
+  /// chords to the segment's ends for d_a and d_b (a chord is never longer than a surface path,
+  /// so the bound still holds; a chord costs a few ns where a geodesic costs a microsecond, and
+  /// a track has hundreds of vertices).
   TrackPosition position(const GeoPoint& p) const;
 
  private:
@@ -44,6 +47,7 @@ class GroundTrack {
   };
   std::vector<Segment> segments_;
   std::vector<GeoPoint> ends_;  // first vertex of each segment, then the last vertex
+  std::vector<Eigen::Vector3d> end_points_;  // their ECEF points on the ellipsoid (m)
   double length_ = 0;
 };
 

@@ -10,6 +10,8 @@ int gravity(const std::vector<std::string>& args);
 int run(const std::vector<std::string>& args);
 int replay(const std::vector<std::string>& args);
 int merge(const std::vector<std::string>& args);
+/// `footprint cluster submit|status`: a campaign on a Slurm cluster.
+int cluster(const std::vector<std::string>& args);
 int allocate(const std::vector<std::string>& args);
 int analyze(const std::vector<std::string>& args);
 /// `footprint export` (export is a C++ keyword).

@@ -1,4 +1,4 @@
-/// footprint: the command-line tool. Subcommands: simulate, validate, gravity, run, replay, merge, allocate, analyze, export, report.
+/// footprint: the command-line tool. Subcommands: simulate, validate, gravity, run, replay, merge, cluster, allocate, analyze, export, report.
 #include <H5Cpp.h>
 
 #include <cstdio>
@@ -23,6 +23,8 @@ void usage(std::ostream& o) {
        "                                                              a Monte Carlo campaign\n"
        "  replay RESULTS.h5 RUN_ID --out RUN.h5                       re-fly one run, full history\n"
        "  merge OUT.h5 SHARD.h5 ...                                   join the shards of a campaign\n"
+       "  cluster submit CAMPAIGN.yaml --out DIR --tasks N [...]      the campaign as a Slurm job array\n"
+       "  cluster status DIR                                          its runs done per shard\n"
        "  allocate CAMPAIGN.yaml --pilot ANALYSIS.h5 [--runs N]     Neyman allocation from a pilot\n"
        "  analyze RESULTS.h5 [--config ANALYSIS.yaml] --out ANALYSIS.h5\n"
        "                                                              footprints, Ec, risk, IIP crossings\n"
@@ -70,6 +72,7 @@ int main(int argc, char** argv) {
     if (cmd == "run") return finish(fp::cli::run(args));
     if (cmd == "replay") return finish(fp::cli::replay(args));
     if (cmd == "merge") return finish(fp::cli::merge(args));
+    if (cmd == "cluster") return finish(fp::cli::cluster(args));
     if (cmd == "allocate") return finish(fp::cli::allocate(args));
     if (cmd == "analyze") return finish(fp::cli::analyze(args));
     if (cmd == "export") return finish(fp::cli::export_files(args));

@@ -3,6 +3,7 @@
 #include <H5Cpp.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -17,32 +18,38 @@
 #include "output/h5_errors.hpp"
 #include "output/h5_helpers.hpp"
 #include "output/journal_agreement.hpp"
+#include "output/table_merge.hpp"
 
 namespace fp::output {
 namespace {
 
+/// Inputs open at once in one merge: a block of each one's column and run ids in memory (about
+/// 128 KB), HDF5's fixed 0.5 MB of an open file and its metadata cache (below), and a file handle
+/// each. More shards are merged in groups into temporary files first.
+constexpr std::size_t kFanIn = 64;
+
+/// Opens an input with a metadata cache of 256 KB (HDF5's default starts at 2 MB a file and grows
+/// to 32 MB, filling with the global heap of the string columns: 220 MB for 100 shards open at
+/// once); the reads are sequential, a block at a time, so a small cache loses nothing.
+H5::H5File open_input(const std::string& path) {
+  H5::FileAccPropList access;
+  H5AC_cache_config_t c;
+  c.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  if (H5Pget_mdc_config(access.getId(), &c) < 0) throw std::runtime_error("HDF5: cannot read the metadata cache configuration");
+  c.set_initial_size = true;
+  c.initial_size = c.min_size = c.max_size = 256 * 1024;
+  c.incr_mode = H5C_incr__off;
+  c.flash_incr_mode = H5C_flash_incr__off;
+  c.decr_mode = H5C_decr__off;
+  if (H5Pset_mdc_config(access.getId(), &c) < 0) throw std::runtime_error("HDF5: cannot set the metadata cache configuration");
+  return H5::H5File(path, H5F_ACC_RDONLY, H5::FileCreatPropList::DEFAULT, access);
+}
+
 struct Shard {
   std::string path;
-  std::unique_ptr<H5::H5File> file;
-  std::vector<double> runs, impact_runs;
+  double shard = 0;
+  bool nominal = false, histories = false;
 };
-
-/// Row order of a table gathered from every shard: (shard, row) sorted by run id, stable.
-using Order = std::vector<std::pair<std::size_t, std::size_t>>;
-
-Order order_by_run(const std::vector<Shard>& shards, bool impacts) {
-  Order o;
-  for (std::size_t s = 0; s < shards.size(); ++s) {
-    const auto& ids = impacts ? shards[s].impact_runs : shards[s].runs;
-    for (std::size_t r = 0; r < ids.size(); ++r) o.emplace_back(s, r);
-  }
-  std::stable_sort(o.begin(), o.end(), [&](const auto& a, const auto& b) {
-    const auto& ia = impacts ? shards[a.first].impact_runs : shards[a.first].runs;
-    const auto& ib = impacts ? shards[b.first].impact_runs : shards[b.first].runs;
-    return ia[a.second] < ib[b.second];
-  });
-  return o;
-}
 
 std::vector<std::string> members(const H5::Group& g) {
   std::vector<std::string> out;
@@ -50,44 +57,50 @@ std::vector<std::string> members(const H5::Group& g) {
   return out;
 }
 
-void copy_table(std::vector<Shard>& shards, const std::string& group, const Order& order, H5::Group& out) {
-  const H5::Group first = shards[0].file->openGroup(group);
-  for (const std::string& name : members(first)) {
-    const H5::DataSet d = first.openDataSet(name);
-    const std::string description = read_string_attribute(d, "description");
-    if (d.getTypeClass() == H5T_STRING) {
-      std::vector<std::vector<std::string>> parts;
-      for (auto& s : shards) parts.push_back(read_strings(s.file->openGroup(group), name));
-      std::vector<std::string> merged;
-      if (name == "dispersed_columns") {
-        merged = parts[0];  // a header, not a row per run
-      } else {
-        for (const auto& [s, r] : order) merged.push_back(parts[s].at(r));
-      }
-      write_strings(out, name, merged, description);
-    } else {
-      std::vector<std::vector<double>> parts;
-      std::size_t rows = 0, cols = 1;
-      for (auto& s : shards) {
-        std::size_t sr = 0, sc = 1;
-        parts.push_back(read_matrix(s.file->openGroup(group), name, sr, sc));
-        if (&s != &shards[0] && sc != cols) throw std::runtime_error(s.path + ": " + group + "/" + name + " has other columns");
-        cols = sc;
-      }
-      std::vector<double> merged;
-      for (const auto& [s, r] : order) {
-        merged.insert(merged.end(), parts[s].begin() + static_cast<long>(r * cols),
-                      parts[s].begin() + static_cast<long>((r + 1) * cols));
-        ++rows;
-      }
-      write_matrix(out, name, merged, rows, cols, read_string_attribute(d, "units"), description);
-    }
-  }
-}
-
 void copy_object(const H5::Group& from, const std::string& name, H5::Group& to) {
   if (H5Ocopy(from.getId(), name.c_str(), to.getId(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT) < 0)
     throw std::runtime_error("cannot copy " + name);
+}
+
+/// Temporary files of a merge in groups, removed when it ends (done or not).
+struct Temporaries {
+  std::vector<std::string> paths;
+  ~Temporaries() {
+    for (const auto& p : paths) std::remove(p.c_str());
+  }
+};
+
+/// Merges /runs and /impacts of `files` (path, label for messages) into `out`'s groups; with more
+/// than kFanIn, a level of temporary files beside `stem` first, each of kFanIn of them, and so on.
+void merge_tables_of(std::vector<std::pair<std::string, std::string>> inputs, H5::H5File& out, const std::string& stem,
+                     Temporaries& temporaries) {
+  auto merge_into = [](const std::vector<std::pair<std::string, std::string>>& in, H5::H5File& to) {
+    std::vector<H5::H5File> open;
+    open.reserve(in.size());
+    for (const auto& [path, label] : in) open.push_back(open_input(path));
+    for (const char* group : {"/runs", "/impacts"}) {
+      std::vector<TableInput> tables;
+      for (std::size_t i = 0; i < in.size(); ++i) tables.push_back({in[i].second, open[i].openGroup(group)});
+      H5::Group g = to.createGroup(group);
+      merge_tables(tables, g, std::string(group) == "/runs", {"dispersed_columns"});
+    }
+    // HDF5 keeps what a closed file used on its free lists; a group of inputs gives it back.
+    open.clear();
+    H5garbage_collect();
+  };
+  for (std::size_t level = 0; inputs.size() > kFanIn; ++level) {
+    std::vector<std::pair<std::string, std::string>> merged;
+    for (std::size_t first = 0; first < inputs.size(); first += kFanIn) {
+      const std::size_t last = std::min(inputs.size(), first + kFanIn);
+      const std::string path = stem + ".merge-" + std::to_string(level) + "-" + std::to_string(first / kFanIn) + ".h5";
+      temporaries.paths.push_back(path);
+      H5::H5File part(path, H5F_ACC_TRUNC);
+      merge_into({inputs.begin() + static_cast<long>(first), inputs.begin() + static_cast<long>(last)}, part);
+      merged.emplace_back(path, "shards " + inputs[first].second + " to " + inputs[last - 1].second);
+    }
+    inputs = std::move(merged);
+  }
+  merge_into(inputs, out);
 }
 
 }  // namespace
@@ -95,79 +108,86 @@ void copy_object(const H5::Group& from, const std::string& name, H5::Group& to) 
 MergeSummary merge_campaigns(const std::string& out, const std::vector<std::string>& paths) {
   if (paths.empty()) throw std::runtime_error("merge: no shard files given");
   output::quiet_hdf5();
+  // HDF5 keeps freed structures on free lists (by default up to 1-16 MB a kind, more than a
+  // merge of many files needs again): small limits give them back.
+  H5set_free_list_limits(1 << 18, 1 << 16, 1 << 18, 1 << 16, 1 << 20, 1 << 18);
+  // Each shard checked and compared with the first, one file open at a time.
   std::vector<Shard> shards;
-  try {
-    for (const auto& p : paths) {
-      Shard s;
-      s.path = p;
-      s.file = std::make_unique<H5::H5File>(p, H5F_ACC_RDONLY);
-      std::size_t r = 0, c = 0;
-      s.runs = read_matrix(s.file->openGroup("/runs"), "run", r, c);
-      s.impact_runs = read_matrix(s.file->openGroup("/impacts"), "run", r, c);
-      check_results_file(*s.file, ResultsNeed::complete);
-      shards.push_back(std::move(s));
+  std::vector<std::string> run_columns, impact_columns;
+  std::string campaign_yaml, mission_yaml;
+  double seed = 0, runs = 0, count = 0;
+  for (const auto& p : paths) {
+    Shard s;
+    s.path = p;
+    try {
+      const H5::H5File f(p, H5F_ACC_RDONLY);
+      check_results_file(f, ResultsNeed::complete);
+      const H5::Group root = f.openGroup("/"), spec = f.openGroup("/spec");
+      const std::vector<std::string> rc = members(f.openGroup("/runs")), ic = members(f.openGroup("/impacts"));
+      s.shard = read_number_attribute(root, "shard");
+      s.nominal = f.nameExists("nominal");
+      s.histories = f.nameExists("histories");
+      if (shards.empty()) {
+        run_columns = rc;
+        impact_columns = ic;
+        campaign_yaml = read_string_attribute(spec, "campaign_yaml");
+        mission_yaml = read_string_attribute(spec, "mission_yaml");
+        seed = read_number_attribute(root, "seed");
+        runs = read_number_attribute(root, "runs");
+        count = read_number_attribute(root, "shard_count");
+      } else {
+        // The same columns in every shard.
+        for (const auto& [mine, first, group] : {std::tuple{&rc, &run_columns, "/runs"}, std::tuple{&ic, &impact_columns, "/impacts"}}) {
+          for (const std::string& name : *first)
+            if (std::find(mine->begin(), mine->end(), name) == mine->end())
+              throw std::runtime_error("merge: " + p + " lacks " + group + "/" + name + ", which " + paths[0] + " has");
+          for (const std::string& name : *mine)
+            if (std::find(first->begin(), first->end(), name) == first->end())
+              throw std::runtime_error("merge: " + paths[0] + " lacks " + group + "/" + name + ", which " + p + " has");
+        }
+        // Same campaign: the same specification text, base mission, seed and size.
+        if (read_string_attribute(spec, "campaign_yaml") != campaign_yaml)
+          throw std::runtime_error("merge: " + p + " comes from another campaign than " + paths[0] + " (its campaign_yaml differs)");
+        if (read_string_attribute(spec, "mission_yaml") != mission_yaml)
+          throw std::runtime_error("merge: " + p + " comes from another campaign than " + paths[0] + " (its mission_yaml differs)");
+        if (read_number_attribute(root, "seed") != seed) throw std::runtime_error("merge: " + p + " has another seed than " + paths[0]);
+        if (read_number_attribute(root, "runs") != runs) throw std::runtime_error("merge: " + p + " has another runs than " + paths[0]);
+        const double c = read_number_attribute(root, "shard_count");
+        if (c != count)
+          throw std::runtime_error("merge: " + p + " is a shard of a split in " + std::to_string(static_cast<long long>(c)) + ", " +
+                                   paths[0] + " of one in " + std::to_string(static_cast<long long>(count)));
+      }
+    } catch (const H5::Exception& e) {
+      throw std::runtime_error("merge: " + p + " is not a campaign results file (" + e.getDetailMsg() + ")");
+    } catch (const std::exception& e) {  // a check's message, or an allocation a damaged header asked for
+      const std::string what = e.what();
+      throw std::runtime_error(what.rfind("merge: ", 0) == 0 ? what : "merge: " + p + ": " + what);
     }
-  } catch (const H5::Exception& e) {
-    throw std::runtime_error("merge: " + paths[shards.size()] + " is not a campaign results file (" + e.getDetailMsg() + ")");
-  } catch (const std::exception& e) {  // a check's message, or an allocation a damaged header asked for
-    throw std::runtime_error("merge: " + paths[shards.size()] + ": " + e.what());
+    shards.push_back(s);
   }
-  // The same columns in every shard.
-  for (const char* group : {"/runs", "/impacts"}) {
-    const std::vector<std::string> first = members(shards[0].file->openGroup(group));
-    for (std::size_t i = 1; i < shards.size(); ++i) {
-      const std::vector<std::string> these = members(shards[i].file->openGroup(group));
-      for (const auto& [a, b, who] : {std::tuple{&first, &these, i}, std::tuple{&these, &first, std::size_t{0}}})
-        for (const std::string& name : *a)
-          if (std::find(b->begin(), b->end(), name) == b->end())
-            throw std::runtime_error("merge: " + paths[who] + " lacks " + group + "/" + name + ", which " +
-                                     paths[who == 0 ? i : 0] + " has");
-    }
-  }
-  // Same campaign: the same specification text, base mission, seed and size.
-  const H5::Group spec0 = shards[0].file->openGroup("/spec");
-  const H5::Group root0 = shards[0].file->openGroup("/");
-  for (std::size_t i = 1; i < shards.size(); ++i) {
-    const H5::Group spec = shards[i].file->openGroup("/spec");
-    const H5::Group root = shards[i].file->openGroup("/");
-    for (const char* a : {"campaign_yaml", "mission_yaml"})
-      if (read_string_attribute(spec, a) != read_string_attribute(spec0, a))
-        throw std::runtime_error("merge: " + paths[i] + " comes from another campaign than " + paths[0] + " (its " + a +
-                                 " differs)");
-    for (const char* a : {"seed", "runs"})
-      if (read_number_attribute(root, a) != read_number_attribute(root0, a))
-        throw std::runtime_error("merge: " + paths[i] + " has another " + a + " than " + paths[0]);
-  }
-  std::map<double, std::size_t> owner;
-  for (std::size_t i = 0; i < shards.size(); ++i)
-    for (double id : shards[i].runs)
-      if (const auto [it, fresh] = owner.emplace(id, i); !fresh)
-        throw std::runtime_error("merge: run " + std::to_string(static_cast<long long>(id)) + " is in both " +
-                                 paths[it->second] + " and " + paths[i]);
   // Every shard of one split, each once: without one, the merged campaign would lack its runs.
-  const double count = read_number_attribute(root0, "shard_count");
-  std::set<double> present;
-  for (std::size_t i = 0; i < shards.size(); ++i) {
-    const H5::Group root = shards[i].file->openGroup("/");
-    if (read_number_attribute(root, "shard_count") != count)
-      throw std::runtime_error("merge: " + paths[i] + " is a shard of a split in " +
-                               std::to_string(static_cast<long long>(read_number_attribute(root, "shard_count"))) + ", " +
-                               paths[0] + " of one in " + std::to_string(static_cast<long long>(count)));
-    present.insert(read_number_attribute(root, "shard"));
-  }
-  if (count > 1 && present.size() != static_cast<std::size_t>(count)) {
-    std::string missing;
-    for (long long k = 0; k < static_cast<long long>(count) && missing.size() < 200; ++k)
-      if (!present.count(static_cast<double>(k))) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
-    throw std::runtime_error("merge: the campaign was split in " + std::to_string(static_cast<long long>(count)) +
-                             " shards; shard " + missing + " missing (each shard once: footprint run --shard k/" +
-                             std::to_string(static_cast<long long>(count)) + ")");
+  if (count > 1) {
+    std::map<double, std::string> present;
+    for (const Shard& s : shards)
+      if (const auto [it, fresh] = present.emplace(s.shard, s.path); !fresh)
+        throw std::runtime_error("merge: shard " + std::to_string(static_cast<long long>(s.shard)) + "/" +
+                                 std::to_string(static_cast<long long>(count)) + " is in both " + it->second + " and " + s.path +
+                                 " (its runs would be merged twice)");
+    if (present.size() != static_cast<std::size_t>(count)) {
+      std::string missing;
+      for (long long k = 0; k < static_cast<long long>(count) && missing.size() < 200; ++k)
+        if (!present.count(static_cast<double>(k))) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+      throw std::runtime_error("merge: the campaign was split in " + std::to_string(static_cast<long long>(count)) +
+                               " shards; shard " + missing + " missing (each shard once: footprint run --shard k/" +
+                               std::to_string(static_cast<long long>(count)) + ")");
+    }
   }
   MergeSummary summary;
   for (const auto& s : shards) {
     JournalAgreement a;
     try {
-      a = confirm_journal(s.path, *s.file);
+      const H5::H5File f(s.path, H5F_ACC_RDONLY);
+      a = confirm_journal(s.path, f);
     } catch (const H5::Exception& e) {
       throw std::runtime_error("merge: " + s.path + " is not a campaign results file (" + e.getDetailMsg() + ")");
     }
@@ -179,61 +199,66 @@ MergeSummary merge_campaigns(const std::string& out, const std::vector<std::stri
                               " runs more than the file (a resume not finished: footprint run --resume writes them)");
   }
   try {
+    Temporaries temporaries;
     H5::H5File f(out, H5F_ACC_TRUNC);
+    {
+      const H5::H5File first(paths[0], H5F_ACC_RDONLY);
+      const H5::Group root0 = first.openGroup("/"), spec0 = first.openGroup("/spec");
+      H5::Group root = f.openGroup("/");
+      for (const char* a : {"software_version", "campaign_name"}) write_attribute(root, a, read_string_attribute(root0, a));
+      for (const char* a : {"seed", "runs"}) write_attribute(root, a, read_number_attribute(root0, a));
+      write_attribute(root, "shard", 0.0);
+      write_attribute(root, "shard_count", 1.0);
+      // The probability model is a function of the campaign text and run count, the same in every shard.
+      for (const char* a : {"probability_model", "pf_source"})
+        if (root0.attrExists(a)) write_attribute(root, a, read_string_attribute(root0, a));
+      if (root0.attrExists("pf")) write_attribute(root, "pf", read_number_attribute(root0, "pf"));
+      if (first.nameExists("strata")) copy_object(root0, "strata", root);
+      H5::Group spec = f.createGroup("/spec");
+      for (const char* a : {"campaign_yaml", "mission_yaml", "mission_path"})
+        write_attribute(spec, a, read_string_attribute(spec0, a));
+    }
+    std::vector<std::pair<std::string, std::string>> files;
+    for (const Shard& s : shards) files.emplace_back(s.path, s.path);
+    merge_tables_of(files, f, out, temporaries);
+    summary.runs = BlockReader(f.openGroup("/runs"), "run").rows();
+    summary.impacts = BlockReader(f.openGroup("/impacts"), "run").rows();
     H5::Group root = f.openGroup("/");
-    for (const char* a : {"software_version", "campaign_name"}) write_attribute(root, a, read_string_attribute(root0, a));
-    for (const char* a : {"seed", "runs"}) write_attribute(root, a, read_number_attribute(root0, a));
-    write_attribute(root, "shard", 0.0);
-    write_attribute(root, "shard_count", 1.0);
-    write_attribute(root, "runs_done", static_cast<double>(owner.size()));
-    // The probability model is a function of the campaign text and run count, the same in every shard.
-    for (const char* a : {"probability_model", "pf_source"})
-      if (root0.attrExists(a)) write_attribute(root, a, read_string_attribute(root0, a));
-    if (root0.attrExists("pf")) write_attribute(root, "pf", read_number_attribute(root0, "pf"));
-    if (shards[0].file->nameExists("strata")) copy_object(shards[0].file->openGroup("/"), "strata", root);
-    H5::Group spec = f.createGroup("/spec");
-    for (const char* a : {"campaign_yaml", "mission_yaml", "mission_path"})
-      write_attribute(spec, a, read_string_attribute(spec0, a));
-    const Order runs = order_by_run(shards, false), impacts = order_by_run(shards, true);
-    H5::Group rg = f.createGroup("/runs");
-    copy_table(shards, "/runs", runs, rg);
-    H5::Group ig = f.createGroup("/impacts");
-    copy_table(shards, "/impacts", impacts, ig);
-    for (const char* group : {"nominal", "histories"}) {
-      bool made = false;
-      for (auto& s : shards) {
-        if (!s.file->nameExists(group)) continue;
-        if (std::string(group) == "nominal") {
-          if (!made) copy_object(s.file->openGroup("/"), group, root);
-          made = true;
-          continue;
-        }
-        if (!made) f.createGroup(std::string("/") + group);
-        made = true;
-        H5::Group to = f.openGroup(std::string("/") + group);
-        const H5::Group from = s.file->openGroup(group);
-        for (const std::string& name : members(from))
-          if (!to.nameExists(name)) copy_object(from, name, to);
+    write_attribute(root, "runs_done", static_cast<double>(summary.runs));
+    // The nominal of the first shard that has one; every shard's histories.
+    bool nominal = false;
+    for (const Shard& s : shards) {
+      if (!(s.nominal && !nominal) && !s.histories) continue;
+      const H5::H5File from(s.path, H5F_ACC_RDONLY);
+      if (s.nominal && !nominal) {
+        copy_object(from.openGroup("/"), "nominal", root);
+        nominal = true;
+      }
+      if (s.histories) {
+        if (!f.nameExists("histories")) f.createGroup("/histories");
+        H5::Group to = f.openGroup("/histories");
+        const H5::Group g = from.openGroup("histories");
+        for (const std::string& name : members(g))
+          if (!to.nameExists(name)) copy_object(g, name, to);
       }
     }
-    summary.runs = runs.size();
-    summary.impacts = impacts.size();
   } catch (const H5::Exception& e) {
     throw std::runtime_error(out + ": cannot write the merged file (" + e.getDetailMsg() + ")");
   }
-  // The insertion statistics of the whole campaign, from the merged runs.
+  // The insertion statistics of the whole campaign, from the merged runs, a block at a time.
   try {
     scenarios::InsertionStats stats;
     {
       const H5::H5File f(out, H5F_ACC_RDONLY);
       const H5::Group g = f.openGroup("/runs");
       if (g.nameExists("orbit")) {
-        const std::vector<std::string> kind = read_strings(g, "failure_kind");
-        std::size_t rows = 0, cols = 0;
-        const std::vector<double> orbit = read_matrix(g, "orbit", rows, cols);
-        for (std::size_t i = 0; i < kind.size() && cols == 3 && i < rows; ++i)
-          if (kind[i] == vehicle::to_string(vehicle::Failure::Kind::none))
-            stats.add_nominal({orbit[3 * i], orbit[3 * i + 1], orbit[3 * i + 2] * std::numbers::pi / 180});
+        BlockReader kind(g, "failure_kind"), orbit(g, "orbit");
+        const std::string none = vehicle::to_string(vehicle::Failure::Kind::none);
+        for (std::size_t i = 0; i < kind.rows() && orbit.cols() == 3 && i < orbit.rows(); ++i)
+          if (kind.string(i) == none) {
+            const double* o = orbit.numbers(i);
+            stats.add_nominal({o[0], o[1], o[2] * std::numbers::pi / 180});
+          }
       }
     }
     stats.finish();

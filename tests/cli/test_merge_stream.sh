@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The streaming merge on more shards than it opens at once (300 > 64: merged 64 at a time into
+# temporary files, then those): 300 shards of a 3 000-run campaign made from a real 64-run file
+# (tools/fake_shards.py gives run i the rows of template run i % 64), merged, give every run
+# once in run order with its impacts in order, the values a correct merge must give (computed
+# by the script independently), no temporary file left; a missing shard is refused with nothing
+# under the final name. Usage: test_merge_stream.sh FOOTPRINT SOURCE_DIR
+set -euo pipefail
+fp=$1; src=$2; tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0; fail=0
+ok() { echo "ok: $1"; pass=$((pass+1)); }
+bad() { echo "FAILED: $1"; fail=$((fail+1)); }
+check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+py=/usr/bin/python3; tools=$src/tests/cli/tools
+
+check "a real 64-run campaign as the template" \
+  "$fp run $src/configs/campaign-delta2-failures.yaml --runs 64 --out $tmp/t.h5 --quiet --set campaign.record.histories.first=0 > /dev/null"
+check "300 shards of 3 000 runs made from it" "$py $tools/fake_shards.py $tmp/t.h5 $tmp/s 3000 300 --expect $tmp/expect.npz"
+check "merged" "$fp merge $tmp/m.h5 $tmp/s/shard-*-of-300.h5 > $tmp/out.txt 2> $tmp/err.txt && grep -q '3000 runs' $tmp/out.txt"
+check "every run once in run order, the impacts in order, the values as expected" "$py -c \"
+import h5py, numpy as np, sys
+e = np.load('$tmp/expect.npz'); f = h5py.File('$tmp/m.h5', 'r'); t = h5py.File('$tmp/t.h5', 'r')
+ok = np.array_equal(f['runs/run'][()], e['run']) and np.array_equal(f['impacts/run'][()], e['impact_run'])
+ok = ok and np.array_equal(f['impacts/time'][()], e['impact_time'])
+ok = ok and np.array_equal(f['runs/failure_time'][()], t['runs/failure_time'][()][np.arange(3000) % 64])
+ok = ok and list(f['runs/end'].asstr()[()]) == [t['runs/end'].asstr()[i % 64] for i in range(3000)]
+ok = ok and np.array_equal(f['runs/rate_impulse'][()], t['runs/rate_impulse'][()][np.arange(3000) % 64])
+ok = ok and f.attrs['runs_done'] == 3000 and f.attrs['shard_count'] == 1 and 'nominal' in f
+sys.exit(0 if ok else 1)\""
+check "no temporary file left" "[ -z \"\$(ls $tmp | grep merge-)\" ]"
+rm $tmp/s/shard-117-of-300.h5
+check "a shard missing is refused, nothing under the final name" \
+  "! $fp merge $tmp/m2.h5 $tmp/s/shard-*-of-300.h5 2> $tmp/err.txt && grep -q 'shard 117 missing' $tmp/err.txt && [ -z \"\$(ls $tmp | grep 'm2.h5\\|merge-')\" ]"
+echo "$pass passed, $fail failed"
+[ $fail = 0 ]
