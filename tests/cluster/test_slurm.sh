@@ -36,10 +36,10 @@ dd if=/dev/urandom of="$tmp/munge/munge.key" bs=1024 count=1 2> /dev/null && chm
 munged -F -f --socket="$tmp/munge/socket" --key-file="$tmp/munge/munge.key" --pid-file="$tmp/munge/pid" \
   --seed-file="$tmp/munge/seed" --log-file="$tmp/munge/log" > "$tmp/munge/out" 2>&1 &
 pids+=($!)
-host=$(hostname -s)
+host=$(hostname -s)  # addressed as 127.0.0.1: no name resolution needed
 cat > "$tmp/slurm.conf" <<EOF
 ClusterName=fptest
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 SlurmctldPort=$(free_port)
@@ -67,7 +67,7 @@ KillWait=10
 MinJobAge=600
 InactiveLimit=0
 MailProg=/bin/true
-NodeName=$host CPUs=$(nproc) RealMemory=1000 State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) RealMemory=1000 State=UNKNOWN
 PartitionName=debug Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 EOF
 export SLURM_CONF=$tmp/slurm.conf
