@@ -28,9 +28,10 @@ namespace {
 /// each. More shards are merged in groups into temporary files first.
 constexpr std::size_t kFanIn = 64;
 
-/// Opens an input with a metadata cache of 256 KB (HDF5's default starts at 2 MB a file and grows
-/// to 32 MB, filling with the global heap of the string columns: 220 MB for 100 shards open at
-/// once); the reads are sequential, a block at a time, so a small cache loses nothing.
+/// Opens an input with a metadata cache of 256 KB: HDF5's default starts at 2 MB a file and may
+/// grow to 32 MB, and fills with the chunk index and the string columns' global heap (with it and
+/// 128 inputs at a time, 100 shards of 10^5 runs peaked at 579 MB; with this and 64, 202 MB). The
+/// reads are sequential, a block at a time.
 H5::H5File open_input(const std::string& path) {
   H5::FileAccPropList access;
   H5AC_cache_config_t c;
@@ -84,7 +85,8 @@ void merge_tables_of(std::vector<std::pair<std::string, std::string>> inputs, H5
       H5::Group g = to.createGroup(group);
       merge_tables(tables, g, std::string(group) == "/runs", {"dispersed_columns"});
     }
-    // HDF5 keeps what a closed file used on its free lists; a group of inputs gives it back.
+    // The group's files closed, what HDF5 holds on its free lists goes back before the next group
+    // (no change in the measured peak, which comes within one group).
     open.clear();
     H5garbage_collect();
   };
@@ -108,8 +110,8 @@ void merge_tables_of(std::vector<std::pair<std::string, std::string>> inputs, H5
 MergeSummary merge_campaigns(const std::string& out, const std::vector<std::string>& paths) {
   if (paths.empty()) throw std::runtime_error("merge: no shard files given");
   output::quiet_hdf5();
-  // HDF5 keeps freed structures on free lists (by default up to 1-16 MB a kind, more than a
-  // merge of many files needs again): small limits give them back.
+  // HDF5 keeps freed structures on free lists (by default up to 1-16 MB of each kind); a merge
+  // that opens and closes hundreds of files needs few of them again.
   H5set_free_list_limits(1 << 18, 1 << 16, 1 << 18, 1 << 16, 1 << 20, 1 << 18);
   // Each shard checked and compared with the first, one file open at a time.
   std::vector<Shard> shards;
