@@ -74,6 +74,15 @@ std::string identity(const ClusterPlan& p) {
   return s.str();
 }
 
+/// The values of `key` in the key=value lines of an identity() text, joined by ", " ("" if none).
+std::string identity_value(const std::string& text, const std::string& key) {
+  std::istringstream s(text);
+  std::string line, all;
+  while (std::getline(s, line))
+    if (line.rfind(key + "=", 0) == 0) all += (all.empty() ? "" : ", ") + line.substr(key.size() + 1);
+  return all;
+}
+
 void check_identity(const ClusterPlan& p) {
   const std::string path = p.dir + "/slurm/campaign.txt";
   const std::string mine = identity(p);
@@ -84,18 +93,19 @@ void check_identity(const ClusterPlan& p) {
   std::ifstream in(path);
   const std::string theirs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (theirs == mine) return;
-  auto value = [](const std::string& text, const std::string& key) {
-    std::istringstream s(text);
-    std::string line, all;
-    while (std::getline(s, line))
-      if (line.rfind(key + "=", 0) == 0) all += (all.empty() ? "" : ", ") + line.substr(key.size() + 1);
-    return all.empty() ? std::string("(none)") : all;
-  };
+  auto shown = [](const std::string& v) { return v.empty() ? std::string("(none)") : v; };
   for (const char* key : {"campaign", "runs", "tasks", "set"})
-    if (value(theirs, key) != value(mine, key))
-      throw std::runtime_error(p.dir + " holds another campaign split: its " + key + " is " + value(theirs, key) +
-                               ", this submission's " + value(mine, key) + " (" + path +
+    if (identity_value(theirs, key) != identity_value(mine, key))
+      throw std::runtime_error(p.dir + " holds another campaign split: its " + key + " is " + shown(identity_value(theirs, key)) +
+                               ", this submission's " + shown(identity_value(mine, key)) + " (" + path +
                                "); submit with the same values, or into a new --out");
+}
+
+/// An output directory as the scripts name it: absolute, normal, without a trailing slash.
+std::string absolute_dir(const std::string& path) {
+  std::string dir = fs::absolute(path).lexically_normal().string();
+  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  return dir;
 }
 
 /// Slurm's state of the jobs of the last submission ("12_3 RUNNING" lines), empty if none is
@@ -183,8 +193,7 @@ int submit_command(const std::vector<std::string>& args) {
   p.name = spec.name;
   p.footprint = self_path();
   p.campaign = fs::absolute(campaign).lexically_normal().string();
-  p.dir = fs::absolute(out).lexically_normal().string();
-  while (p.dir.size() > 1 && p.dir.back() == '/') p.dir.pop_back();
+  p.dir = absolute_dir(out);
   p.runs = spec.runs;
   p.tasks = static_cast<std::uint64_t>(tasks);
   p.cpus = static_cast<unsigned>(cpus);
@@ -253,20 +262,20 @@ int status_command(const std::vector<std::string>& args) {
     return args.size() == 1 && (args[0] == "--help" || args[0] == "-h") ? 0 : 2;
   }
   ClusterPlan p;
-  p.dir = fs::absolute(args[0]).lexically_normal().string();
-  while (p.dir.size() > 1 && p.dir.back() == '/') p.dir.pop_back();
+  p.dir = absolute_dir(args[0]);
   const std::string id_path = p.dir + "/slurm/campaign.txt";
   std::ifstream in(id_path);
   if (!in) throw std::runtime_error(id_path + " not found: " + args[0] + " is not a directory of footprint cluster submit");
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto eq = line.find('=');
-    if (line.empty() || line[0] == '#' || eq == std::string::npos) continue;
-    const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
-    if (key == "campaign") p.campaign = value;
-    if (key == "runs") p.runs = std::stoull(value);
-    if (key == "tasks") p.tasks = std::stoull(value);
-  }
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto count = [&](const char* key) {
+    const std::string v = identity_value(text, key);
+    if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos)
+      throw std::runtime_error(id_path + ": no whole number in its " + key + "= line");
+    return std::stoull(v);
+  };
+  p.campaign = identity_value(text, "campaign");
+  p.runs = count("runs");
+  p.tasks = count("tasks");
   if (p.tasks == 0 || p.runs == 0) throw std::runtime_error(id_path + ": no runs= and tasks= lines");
   std::printf("%s: %llu runs in %llu shards\n", p.campaign.c_str(), static_cast<unsigned long long>(p.runs),
               static_cast<unsigned long long>(p.tasks));

@@ -82,6 +82,8 @@ class Merger {
     }
   }
   bool done() const { return heap_.empty(); }
+  /// Rows of input i's table (its run column).
+  std::size_t rows(std::size_t i) const { return ids_[i].rows(); }
   /// (input, row) of the next merged row.
   std::pair<std::size_t, std::size_t> pop() {
     const Entry e = heap_.top();
@@ -144,12 +146,12 @@ std::size_t merge_tables(const std::vector<TableInput>& inputs, H5::Group& out, 
       if (columns.back().text() != columns[0].text() || columns.back().cols() != columns[0].cols())
         throw std::runtime_error(in.label + ": " + in.group.getObjName() + "/" + name + " has other columns than in " + inputs[0].label);
     }
-    for (std::size_t i = 0; i < inputs.size(); ++i) {
-      const std::size_t id_rows = BlockReader(inputs[i].group, "run").rows();
-      if (columns[i].rows() != id_rows)
+    // The run ids decide the order; every column is merged in that order (unique runs checked once).
+    Merger merger(inputs, unique_runs && name == "run");
+    for (std::size_t i = 0; i < inputs.size(); ++i)
+      if (columns[i].rows() != merger.rows(i))
         throw std::runtime_error(inputs[i].label + ": " + inputs[i].group.getObjName() + "/" + name + " has " +
-                                 std::to_string(columns[i].rows()) + " rows, its run column " + std::to_string(id_rows));
-    }
+                                 std::to_string(columns[i].rows()) + " rows, its run column " + std::to_string(merger.rows(i)));
     const H5::DataSet first = inputs[0].group.openDataSet(name);
     const std::string description = read_string_attribute(first, "description");
     H5Table table(out);
@@ -157,8 +159,6 @@ std::size_t merge_tables(const std::vector<TableInput>& inputs, H5::Group& out, 
     const std::size_t cols = columns[0].cols();
     const std::size_t c = text ? table.text(name, description)
                                : table.numeric(name, cols, read_string_attribute(first, "units"), description);
-    // The run ids decide the order; every column is merged in that order (unique runs checked once).
-    Merger merger(inputs, unique_runs && name == "run");
     std::size_t rows = 0;
     while (!merger.done()) {
       const auto [i, row] = merger.pop();

@@ -3,9 +3,10 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <sstream>
+
+#include "tracking/text_file.hpp"
 
 namespace fp::tracking {
 namespace {
@@ -106,7 +107,6 @@ StateTrack parse_tracking_csv(const std::string& text, const std::string& name, 
       t.attitude.push_back(q.normalized());
     }
   }
-  number = 0;
   if (!header) throw TrackError(name + ": no header line (time,x,y,z[,vx,vy,vz][,qw,qx,qy,qz])");
   if (t.time.size() < 2) throw TrackError(name + ": " + std::to_string(t.time.size()) + " rows; at least 2 are needed");
   t.frame = *frame;
@@ -127,11 +127,7 @@ StateTrack parse_tracking_csv(const std::string& text, const std::string& name, 
 }
 
 StateTrack read_tracking_csv(const std::string& path, const CsvOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw TrackError(path + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_tracking_csv(text.str(), path, options);
+  return parse_tracking_csv(read_text_file(path), path, options);
 }
 
 }  // namespace fp::tracking

@@ -1,12 +1,11 @@
 #include "tracking/webcast_telemetry.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "tracking/text_file.hpp"
 
 namespace fp::tracking {
 namespace {
@@ -95,11 +94,7 @@ SpeedAltitudeTrack parse_webcast_telemetry(const std::string& json, const std::s
 }
 
 SpeedAltitudeTrack read_webcast_telemetry(const std::string& path, const WebcastOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw TrackError(path + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_webcast_telemetry(text.str(), path, options);
+  return parse_webcast_telemetry(read_text_file(path), path, options);
 }
 
 }  // namespace fp::tracking
