@@ -1,4 +1,10 @@
 # Physics libraries, one per folder; links only point down the layer order of STYLE.md.
+
+# The right-hand sides and the stepping loop are here: a release build optimises them at -O3
+# (Eigen's fixed-size products inlined and unrolled) and lets sqrt and the like skip errno, which
+# nothing reads. The numbers are the same as at -O2 (no reassociation, no contraction); the
+# bundled failure campaign runs 13-15 % faster (README, Performance).
+add_compile_options($<$<CONFIG:Release>:-O3> $<$<CONFIG:Release>:-fno-math-errno>)
 add_subdirectory(time)
 add_subdirectory(frames)
 add_subdirectory(earth)

@@ -1,7 +1,6 @@
 #include "scenarios/campaign_runner.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
 #include <chrono>
@@ -21,32 +20,47 @@ RunnerSummary run_campaign(const CampaignContext& ctx, const RunnerOptions& opti
   RunnerSummary s;
   s.progress.total = pending.size();
   const auto start = std::chrono::steady_clock::now();
-  tbb::task_arena arena(static_cast<int>(threads));
-  std::vector<RunRecord> records;
-  for (std::size_t first = 0; first < pending.size(); first += batch) {
-    if (stop.load()) {
-      s.interrupted = true;
-      break;
-    }
-    const std::size_t n = std::min(batch, pending.size() - first);
-    records.assign(n, RunRecord{});
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t j = r.begin(); j != r.end(); ++j) records[j] = fly_run(ctx, pending[first + j]);
-      });
-    });
-    for (const RunRecord& rec : records) {
-      journal.append(rec);
-      ++s.progress.by_end[rec.end];
-      s.steps += rec.steps;
-      s.rhs_evaluations += rec.rhs_evaluations;
-      for (std::size_t k = 0; k < s.cost.size(); ++k) s.cost[k] += rec.cost[k];
-    }
+  std::size_t issued = 0, unflushed = 0;
+  const auto flush = [&] {
     journal.flush();
-    s.progress.done += n;
+    s.progress.done += unflushed;
+    unflushed = 0;
     s.progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (report) report(s.progress);
-  }
+  };
+  // An ordered pipeline, at most `batch` runs in flight: the runs fly in parallel and the
+  // journal takes them in run order as each is ready, so no worker waits for the slowest run of
+  // a batch or for the journal's write (they did, ~4 % of two threads, when the runs flew in
+  // batches with a barrier). The journal is flushed every `batch` runs.
+  tbb::task_arena arena(static_cast<int>(threads));
+  arena.execute([&] {
+    tbb::parallel_pipeline(
+        batch,
+        tbb::make_filter<void, std::uint64_t>(tbb::filter_mode::serial_in_order,
+                                              [&](tbb::flow_control& fc) -> std::uint64_t {
+                                                if (issued == pending.size()) {
+                                                  fc.stop();
+                                                  return 0;
+                                                }
+                                                if (stop.load()) {  // the runs in flight finish and are kept
+                                                  s.interrupted = true;
+                                                  fc.stop();
+                                                  return 0;
+                                                }
+                                                return pending[issued++];
+                                              }) &
+            tbb::make_filter<std::uint64_t, RunRecord>(
+                tbb::filter_mode::parallel, [&](std::uint64_t run) { return fly_run(ctx, run); }) &
+            tbb::make_filter<RunRecord, void>(tbb::filter_mode::serial_in_order, [&](const RunRecord& rec) {
+              journal.append(rec);
+              ++s.progress.by_end[rec.end];
+              s.steps += rec.steps;
+              s.rhs_evaluations += rec.rhs_evaluations;
+              for (std::size_t k = 0; k < s.cost.size(); ++k) s.cost[k] += rec.cost[k];
+              if (++unflushed == batch) flush();
+            }));
+  });
+  if (unflushed > 0) flush();
   return s;
 }
 

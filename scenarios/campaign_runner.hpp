@@ -1,8 +1,9 @@
 #pragma once
-/// Runs a campaign on a TBB pool in bounded batches: the runs of a batch fly in parallel, then
-/// the calling thread (the only one that writes) appends them to the journal in run order and
-/// flushes. Memory stays flat (one batch in flight); the journal's content does not depend on
-/// the thread count; a stop request (Ctrl-C) finishes the batch in flight and returns.
+/// Runs a campaign on a TBB pool as an ordered pipeline: the runs fly in parallel, at most a
+/// batch of them in flight, and one serial stage appends each to the journal in run order as
+/// soon as it and those before it are done, flushing every batch. Memory stays flat; the
+/// journal's content does not depend on the thread count; a stop request (Ctrl-C) lets the runs
+/// in flight finish, journals them and returns.
 #include <atomic>
 #include <functional>
 #include <map>
@@ -18,7 +19,7 @@ struct RunnerOptions {
   unsigned threads = 0;        ///< 0: all cores
   std::uint64_t shard = 0;     ///< this shard k of shard_count: runs with id % shard_count == k
   std::uint64_t shard_count = 1;
-  std::size_t batch = 0;       ///< runs in flight; 0: 8 per thread
+  std::size_t batch = 0;       ///< runs in flight at most, and between journal flushes; 0: 8 per thread
 };
 
 struct Progress {

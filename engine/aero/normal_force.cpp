@@ -40,17 +40,30 @@ BodyAerodynamics::BodyAerodynamics(const BodyGeometry& geometry, double crossflo
   }
 }
 
+Incidence incidence(double total_alpha) noexcept {
+  Incidence i;
+  i.angle = std::fmin(std::fmax(total_alpha, 0.0), std::numbers::pi);
+  i.sin = std::sin(i.angle);
+  i.cos = std::cos(i.angle);
+  i.cos_half = std::cos(0.5 * i.angle);
+  return i;
+}
+
 AeroCoefficients aero_coefficients(const BodyAerodynamics& body, double total_alpha,
                                    double mach, double dynamic_pressure, bool powered,
                                    const CpOption& cp, double cm_station) noexcept {
+  return aero_coefficients(body, incidence(total_alpha), mach, dynamic_pressure, powered, cp, cm_station);
+}
+
+AeroCoefficients aero_coefficients(const BodyAerodynamics& body, const Incidence& incidence,
+                                   double mach, double dynamic_pressure, bool powered,
+                                   const CpOption& cp, double cm_station) noexcept {
   const BodyGeometry& g = body.geometry();
-  const double a = std::fmin(std::fmax(total_alpha, 0.0), std::numbers::pi);
-  const double sa = std::sin(a);
-  const double ca = std::cos(a);
+  const double a = incidence.angle, sa = incidence.sin, ca = incidence.cos;
 
   AeroCoefficients c;
   // Jorgensen Eq. 1: potential and viscous-crossflow normal force.
-  c.normal_potential = body.barrowman().total.cn_alpha * sa * ca * std::cos(0.5 * a);
+  c.normal_potential = body.barrowman().total.cn_alpha * sa * ca * incidence.cos_half;
   c.normal_viscous =
       body.eta() * body.crossflow_drag() * (g.planform_area() / g.reference_area()) * sa * sa;
   c.normal = c.normal_potential + c.normal_viscous;

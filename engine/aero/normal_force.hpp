@@ -80,11 +80,24 @@ struct AeroCoefficients {
   ZeroLiftDrag zero_lift;   ///< the zero-lift drag that scales C_A
 };
 
+/// The total angle of attack clamped to [0, pi] with the sines and cosines the coefficients
+/// use: formed once per flight condition and shared by every body of a vehicle, which all see
+/// the same relative wind.
+struct Incidence {
+  double angle = 0.0;  ///< rad
+  double sin = 0.0, cos = 1.0, cos_half = 1.0;
+};
+Incidence incidence(double total_alpha) noexcept;
+
 /// Coefficients at total angle of attack alpha_t [rad, clamped to [0, pi]], Mach number,
 /// dynamic pressure [Pa] and motor state.
 /// @param cm_station m, the instantaneous CM station (used by CpMethod::one_calibre only:
 ///   both parts then act at cm_station + calibre)
 AeroCoefficients aero_coefficients(const BodyAerodynamics& body, double total_alpha,
+                                   double mach, double dynamic_pressure, bool powered,
+                                   const CpOption& cp, double cm_station) noexcept;
+/// The same at an incidence formed by incidence().
+AeroCoefficients aero_coefficients(const BodyAerodynamics& body, const Incidence& incidence,
                                    double mach, double dynamic_pressure, bool powered,
                                    const CpOption& cp, double cm_station) noexcept;
 

@@ -25,10 +25,14 @@ struct FlightConditions {
   double speed_of_sound = 1.0;   ///< m/s
   double mach = 0.0;
   double dynamic_pressure = 0.0;  ///< Pa
-  double alpha = 0.0;            ///< rad, angle of attack atan2(w, u) in B
-  double sideslip = 0.0;         ///< rad, asin(v / V)
   double total_alpha = 0.0;      ///< rad in [0, pi], angle between body X and the air velocity
 };
+
+/// Angle of attack atan2(w, u) and sideslip asin(v / V) of the air velocity in B (rad; 0 at
+/// rest). Outputs only: the force models use the total angle of attack, so the right-hand side
+/// does not pay for these two.
+double angle_of_attack(const FlightConditions& fc);
+double sideslip(const FlightConditions& fc);
 
 /// Conditions at time t for CM position and velocity in I and attitude q (B relative to V).
 FlightConditions flight_conditions(const Environment& env, double t, const Eigen::Vector3d& r_i,

@@ -12,11 +12,11 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
 /// Second moment about the parent origin of a frame content with mass m, first moment q_rot
-/// (already rotated) and second moment J_rot (already rotated), shifted by d.
+/// (already rotated) and second moment J_rot (already rotated), shifted by d (pd = P(d)).
 Matrix3d shifted_second(double m, const Vector3d& q_rot, const Matrix3d& j_rot,
-                        const Vector3d& d) {
+                        const Vector3d& d, const Matrix3d& pd) {
   return j_rot + 2.0 * d.dot(q_rot) * Matrix3d::Identity() -
-         (d * q_rot.transpose() + q_rot * d.transpose()) + point_mass_inertia(m, d);
+         (d * q_rot.transpose() + q_rot * d.transpose()) + Matrix3d(m * pd);
 }
 
 /// 1 + the highest tank index in a body (0 if it has none).
@@ -60,12 +60,19 @@ MassMoments place(const MassMoments& m, const PlacementFrame& p) {
   o.mass = m.mass;
   o.mass_rate = m.mass_rate;
   o.mass_accel = m.mass_accel;
-  const Vector3d q = r * m.first, qd = r * m.first_rate, qdd = r * m.first_accel;
+  // Unrotated (most parts, and the tanks evaluated at every derivative): the products with the
+  // identity are skipped, which gives the same numbers.
+  const Vector3d q = p.rotated ? Vector3d(r * m.first) : m.first;
+  const Vector3d qd = p.rotated ? Vector3d(r * m.first_rate) : m.first_rate;
+  const Vector3d qdd = p.rotated ? Vector3d(r * m.first_accel) : m.first_accel;
   o.first = q + m.mass * d;
   o.first_rate = qd + m.mass_rate * d;
   o.first_accel = qdd + m.mass_accel * d;
-  o.inertia = shifted_second(m.mass, q, r * m.inertia * r.transpose(), d);
-  o.inertia_rate = shifted_second(m.mass_rate, qd, r * m.inertia_rate * r.transpose(), d);
+  o.inertia = shifted_second(m.mass, q, p.rotated ? Matrix3d(r * m.inertia * r.transpose()) : m.inertia, d,
+                             p.origin_tensor);
+  o.inertia_rate = shifted_second(m.mass_rate, qd,
+                                  p.rotated ? Matrix3d(r * m.inertia_rate * r.transpose()) : m.inertia_rate, d,
+                                  p.origin_tensor);
   return o;
 }
 

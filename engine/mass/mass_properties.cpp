@@ -32,6 +32,8 @@ MassMoments& MassMoments::operator+=(const MassMoments& o) {
 
 Matrix3d point_mass_inertia(double mass, const Vector3d& d) { return mass * P(d); }
 
+Matrix3d parallel_axis_tensor(const Vector3d& d) { return P(d); }
+
 MassMoments moments(const MassProperties& p) {
   MassMoments r;
   r.mass = p.mass;
@@ -43,11 +45,16 @@ MassMoments moments(const MassProperties& p) {
 MassMoments moments(const PrimitiveEvaluation& e, const PropellantState& s) {
   const MassProperties& v = e.value;
   const PropellantSensitivity& d = e.sensitivity;
-  MassMoments r = moments(v);
+  // moments(v), with P(c) formed once for it and for dJ.
+  const Matrix3d pc = P(v.cm);
+  MassMoments r;
+  r.mass = v.mass;
+  r.first = v.mass * v.cm;
+  r.inertia = v.inertia + v.mass * pc;
   // Derivatives with respect to m_p.
   const Vector3d dq = d.dmass * v.cm + v.mass * d.dcm;
   const Vector3d d2q = 2.0 * d.dmass * d.dcm + v.mass * d.d2cm;
-  const Matrix3d dJ = d.dinertia + d.dmass * P(v.cm) + v.mass * dP(v.cm, d.dcm);
+  const Matrix3d dJ = d.dinertia + d.dmass * pc + v.mass * dP(v.cm, d.dcm);
   // Time derivatives.
   r.mass_rate = d.dmass * s.rate;
   r.mass_accel = d.dmass * s.rate_rate;
@@ -65,8 +72,9 @@ MassState mass_state(const MassMoments& m) {
   s.cm = m.first / m.mass;
   s.cm_rate = (m.first_rate - m.mass_rate * s.cm) / m.mass;
   s.cm_accel = (m.first_accel - m.mass_accel * s.cm - 2.0 * m.mass_rate * s.cm_rate) / m.mass;
-  s.inertia = m.inertia - point_mass_inertia(m.mass, s.cm);
-  s.inertia_rate = m.inertia_rate - m.mass_rate * P(s.cm) - m.mass * dP(s.cm, s.cm_rate);
+  const Matrix3d pc = P(s.cm);
+  s.inertia = m.inertia - m.mass * pc;
+  s.inertia_rate = m.inertia_rate - m.mass_rate * pc - m.mass * dP(s.cm, s.cm_rate);
   return s;
 }
 

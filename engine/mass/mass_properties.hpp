@@ -74,6 +74,8 @@ struct MassState {
 /// Parallel-axis term m (|d|^2 1 - d d^T) (kg m^2) of a mass m (kg) whose centre of mass is at d
 /// (m) from the reference point: I_ref = I_cm + point_mass_inertia(m, d) (thesis Eq. 3-61).
 Eigen::Matrix3d point_mass_inertia(double mass, const Eigen::Vector3d& d);
+/// P(d) = |d|^2 1 - d d^T (m^2): point_mass_inertia(m, d) = m P(d), for a d fixed once.
+Eigen::Matrix3d parallel_axis_tensor(const Eigen::Vector3d& d);
 
 /// Moments about the frame origin of a body with no propellant (all rates zero).
 MassMoments moments(const MassProperties& p);

@@ -23,8 +23,8 @@ Derived derive(const Simulation& sim, double t, const dynamics::State& x) {
   d.heading = std::atan2(v_ned.y(), v_ned.x());
   d.mach = fc.mach;
   d.dynamic_pressure = fc.dynamic_pressure;
-  d.alpha = fc.alpha;
-  d.sideslip = fc.sideslip;
+  d.alpha = dynamics::angle_of_attack(fc);
+  d.sideslip = dynamics::sideslip(fc);
   d.total_alpha = fc.total_alpha;
   d.airspeed = fc.airspeed;
   return d;

@@ -63,8 +63,11 @@ class PiStepAdjuster {
   mutable bool rejected_ = false;
 };
 
-/// runge_kutta_dopri5 in odeint's dense-output stepper (FSAL, native 4th-order interpolant),
-/// under the PI step-size controller.
+/// runge_kutta_dopri5 under the PI step-size controller, with its native 4th-order dense
+/// output: odeint's controlled FSAL stepper and interpolant, and the two state/derivative
+/// buffers of odeint's dense_output_runge_kutta kept here so that a step can be shortened
+/// (set_step: to end on an event known in advance) without throwing away the last stage's
+/// derivative, which is the next step's first (FSAL). A restart (initialize) evaluates it anew.
 template <class State>
 class Dopri5Driver {
   using Stepper = odeint::runge_kutta_dopri5<State, double, State, double,
@@ -74,31 +77,49 @@ class Dopri5Driver {
   using Controlled = odeint::controlled_runge_kutta<Stepper, Checker, PiStepAdjuster,
                                                     odeint::initially_resizer,
                                                     odeint::explicit_error_stepper_fsal_tag>;
-  using Dense = odeint::dense_output_runge_kutta<Controlled>;
 
  public:
   explicit Dopri5Driver(const Settings& s)
-      : dense_(Controlled(Checker(s.abs_tol, s.rel_tol), PiStepAdjuster(s.max_step), Stepper())) {}
+      : ctrl_(Checker(s.abs_tol, s.rel_tol), PiStepAdjuster(s.max_step), Stepper()) {}
 
   template <class Sys>
   void initialize(const Sys&, const State& x, double t, double dt) {
-    dense_.initialize(x, t, dt);
+    x_[cur_] = x;
+    t1_ = t;
+    dt_ = dt;
+    have_deriv_ = false;
   }
+  /// The next step's size, from the current state (its derivative kept).
+  void set_step(double dt) { dt_ = dt; }
   template <class Sys>
   void step(const Sys& sys) {
-    dense_.do_step(std::cref(sys));
+    if (!have_deriv_) {
+      sys(x_[cur_], d_[cur_], t1_);
+      have_deriv_ = true;
+    }
+    odeint::failed_step_checker fail_checker;  // odeint's limit of 500 rejections in a row
+    const int old = 1 - cur_;
+    t0_ = t1_;
+    while (ctrl_.try_step(std::cref(sys), x_[cur_], d_[cur_], t1_, x_[old], d_[old], dt_) ==
+           odeint::fail)
+      fail_checker();
+    cur_ = old;
   }
-  double t0() const { return dense_.previous_time(); }
-  double t1() const { return dense_.current_time(); }
-  double dt() const { return dense_.current_time_step(); }
-  const State& x1() const { return dense_.current_state(); }
+  double t0() const { return t0_; }
+  double t1() const { return t1_; }
+  double dt() const { return dt_; }
+  const State& x1() const { return x_[cur_]; }
   void state_at(double t, State& out) const {
-    // calc_state is logically const: it only reads the stored stages.
-    const_cast<Dense&>(dense_).calc_state(t, out);
+    const int old = 1 - cur_;
+    ctrl_.stepper().calc_state(t, out, x_[old], d_[old], t0_, x_[cur_], d_[cur_], t1_);
   }
 
  private:
-  Dense dense_;
+  Controlled ctrl_;
+  State x_[2], d_[2];
+  int cur_ = 0;
+  double t0_ = 0.0, t1_ = 0.0, dt_ = 0.0;
+  bool have_deriv_ = false;
 };
 
 /// Common part of the drivers of steppers without a dense output (rkf78, rk4): the state inside
@@ -160,6 +181,7 @@ class Rkf78Driver : public SubstepDriverBase<State, Sys, Rkf78Stepper<State>> {
     this->start(sys, x, t);
     dt_ = dt;
   }
+  void set_step(double dt) { dt_ = dt; }
   void step(const Sys& sys) {
     State x = this->x1_;
     double t = this->t1_;
@@ -185,6 +207,7 @@ class Rk4Driver : public SubstepDriverBase<State, Sys, Rk4Stepper<State>> {
   explicit Rk4Driver(const Settings& s) : h_(s.fixed_step) {}
 
   void initialize(const Sys& sys, const State& x, double t, double) { this->start(sys, x, t); }
+  void set_step(double) {}  // the step is fixed
   void step(const Sys& sys) {
     State x;
     stepper_.do_step(std::cref(sys), this->x1_, this->d1_, this->t1_, x, h_);

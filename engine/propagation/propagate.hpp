@@ -110,7 +110,7 @@ Outcome<State> propagate_with(Driver& drv, const Sys& sys, Events& events, Obser
       // guidance cycles, ignitions, jettisons).
       if constexpr (requires { events.next_time(); }) {
         const double tn = events.next_time(), reach = tn - t_last + 0.5 * s.event_time_tolerance;
-        if (tn > t_last && tn < t_end && reach < drv.dt()) drv.initialize(csys, xa, t_last, reach);
+        if (tn > t_last && tn < t_end && reach < drv.dt()) drv.set_step(reach);
       }
       try {
         drv.step(csys);

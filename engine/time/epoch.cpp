@@ -74,7 +74,9 @@ Epoch parse_utc(std::string_view iso, double ut1_minus_utc) {
     if (rest[0] != '.' || rest.size() < 2) throw EpochError(expected);
     for (char c : rest.substr(1))
       if (c < '0' || c > '9') throw EpochError(expected);
-    frac = std::stod("0" + std::string(rest));
+    std::string digits(1, '0');  // "0" + rest, built without operator+ (GCC 12's -Wrestrict at -O3)
+    digits += rest;
+    frac = std::stod(digits);
   }
   return epoch_from_utc(y, mo, d, h, mi, s + frac, ut1_minus_utc);
 }

@@ -112,12 +112,13 @@ void VehicleSystem::evaluate(const VehicleState& x, double t, VehicleState& dxdt
 
   // Aerodynamics of every attached body (drag, normal force, moment about the CM).
   Eigen::Vector3d aero_b = Eigen::Vector3d::Zero();
+  const aero::Incidence incidence = aero::incidence(fc.total_alpha);  // the same for every body
   for (std::size_t e = 0; e < model.elements.size(); ++e) {
     const int b = model.elements[e].aero_body;
     if (b < 0 || !mode.attached[e]) continue;
     const AeroBody& body = model.aero_bodies[static_cast<std::size_t>(b)];
     const bool powered = body.powering_motor >= 0 && mode.burning[static_cast<std::size_t>(body.powering_motor)];
-    const dynamics::Wrench a = aero_body_wrench(body, model.cp, fc, ms.cm, powered, model.drag_scale);
+    const dynamics::Wrench a = aero_body_wrench(body, model.cp, fc, incidence, ms.cm, powered, model.drag_scale);
     aero_b += a.force_i;  // body axes here
     torque_b += a.torque_b;
     if (model.torque_feedforward) disturbance_b += a.torque_b;

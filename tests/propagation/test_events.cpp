@@ -3,6 +3,7 @@
 // failure statuses. The reference is the closed-form motion under constant gravity.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -220,4 +221,63 @@ TEST_CASE("dopri5 where stability bounds the step: few rejected steps, and the c
   INFO("PI: " << out.steps << " steps, " << per_step << " RHS a step; I: " << steps << " steps, " << i_per_step);
   CHECK(per_step < 6.6);
   CHECK(out.rhs_evaluations < rhs);
+}
+
+namespace {
+/// Times known in advance (a schedule, as the guidance cycles are): the stepping loop ends a
+/// step on each; the event itself changes nothing (proceed).
+struct Schedule {
+  double period = 0.37;
+  int next = 1;
+  int count() const { return 1; }
+  double g(int, double t, const State2&) const { return t - next * period; }
+  int direction(int) const { return +1; }
+  EventAction action(int, double, State2&) {
+    ++next;
+    return EventAction::proceed;
+  }
+  double next_time() const { return next * period; }
+};
+struct StepEnds {
+  std::vector<double> ends;
+  template <class D>
+  void on_step(const D& d, double, double) {
+    ends.push_back(d.t1());
+  }
+  void on_event(int, double, const State2&) {}
+};
+}  // namespace
+
+TEST_CASE("dopri5 shortens a step to end on a scheduled time without re-evaluating its first stage") {
+  // Every evaluation point (t, y) is logged: with the first stage kept (FSAL) none repeats;
+  // re-initialising the stepper to shorten a step evaluated its start once more each time.
+  struct LoggedLag {
+    Lag lag;
+    std::vector<std::pair<double, double>>* points;
+    void operator()(const State2& x, State2& d, double t) const {
+      points->emplace_back(t, x[0]);
+      lag(x, d, t);
+    }
+  };
+  std::vector<std::pair<double, double>> points;
+  const LoggedLag sys{Lag{}, &points};
+  Settings s;
+  s.rel_tol = 1e-9;
+  s.abs_tol = 1e-9;
+  s.max_step = 5.0;
+  Schedule schedule;
+  StepEnds obs;
+  const auto out = propagate(sys, schedule, obs, State2(1.0, 0.0), 0.0, 20.0, s);
+  REQUIRE(out.status == Status::completed);
+  CHECK(std::abs(out.x[0] - sys.lag.exact(20.0)) < 1e-8);
+  // Steps end just past each scheduled time (by half the event tolerance), never further.
+  int on_schedule = 0;
+  for (double t : obs.ends) {
+    const double k = std::round(t / schedule.period), past = t - k * schedule.period;
+    if (past >= 0.0 && past <= s.event_time_tolerance) ++on_schedule;
+  }
+  CHECK(on_schedule >= 50);  // 54 scheduled times in 20 s
+  std::sort(points.begin(), points.end());
+  CHECK(std::adjacent_find(points.begin(), points.end()) == points.end());
+  CHECK(out.rhs_evaluations == static_cast<std::int64_t>(points.size()));
 }

@@ -38,7 +38,7 @@ void write_vehicle_flight(H5::Group& f, const dynamics::Environment& env, const 
       alt.push_back(d.fc.geodetic.altitude);
       mach.push_back(d.fc.mach);
       q.push_back(d.fc.dynamic_pressure);
-      alpha.push_back(d.fc.alpha * kDeg);
+      alpha.push_back(dynamics::angle_of_attack(d.fc) * kDeg);
       talpha.push_back(d.fc.total_alpha * kDeg);
       const Eigen::Vector3d v_ned =
           d.fc.geodetic.ned_from_ecef() * d.fc.v_g;
