@@ -7,6 +7,7 @@
 #    (so every body starts from the same state and only its own integrator differs).
 # 2. The campaign as bundled (every body at its configured setting) against the same reference:
 #    the error a user's footprint carries.
+# 3. The vehicle looser than bundled, the other bodies as bundled.
 # Per candidate, the impact errors (tools/bench/impact_errors.py) and the RHS evaluations and
 # microseconds per RHS of each kind (the `cost per run` line of footprint run).
 # Usage: tools/tolerance-study.sh [RUNS]   (default 300)
@@ -45,3 +46,12 @@ for c in "1e-7 1e-4 false" "1e-6 1e-3 false" "1e-5 1e-2 true" "1e-5 1e-2 false" 
 done
 fly bundled "bundled (every body as configured)"
 compare bundled
+# 3. The vehicle's own ladder: the vehicle looser than bundled, the other bodies as bundled (a
+#    dropped element or a fragment starts from the vehicle's state, so it carries the vehicle's
+#    error too).
+for c in "3e-7 3e-4" "1e-6 1e-3" "1e-5 1e-2"; do
+  set -- $c
+  fly "vehicle-rel$1" "vehicle-rel$1 (vehicle rel $1, abs $2; the others as bundled)" \
+    --set "campaign.integrator.rel_tol=$1" --set "campaign.integrator.abs_tol=$2"
+  compare "vehicle-rel$1"
+done
