@@ -49,7 +49,7 @@ struct PlacementFrame {
       : origin(p.origin()), origin_tensor(parallel_axis_tensor(origin)), rotation(p.rotation()),
         identity(p.is_identity()), rotated(p.angle != 0.0) {}
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d origin_tensor = Eigen::Matrix3d::Zero();  ///< P(origin), the parallel-axis term's
+  Eigen::Matrix3d origin_tensor = Eigen::Matrix3d::Zero();  ///< P(origin): the parallel-axis term is m P(origin)
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   bool identity = true;
   bool rotated = false;  ///< false: a shift only (the tanks on the axis), no rotation to apply
