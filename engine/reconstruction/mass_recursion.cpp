@@ -21,7 +21,7 @@ Burning burning_at(const MassSchedule& s, double t) {
     const ScheduledMotor& m = s.motors[i];
     if (!m.burning(t)) continue;
     b.exit_area += m.exit_area;
-    b.share[i] = s.thrust_share(i, t) / (propulsion::kG0 * m.isp_vacuum);
+    b.share[i] = propulsion::mass_flow(s.thrust_share(i, t), m.isp_vacuum);
     b.flow_per_newton += b.share[i];
   }
   if (b.flow_per_newton > 0.0)
@@ -55,18 +55,27 @@ MassHistory mass_recursion(std::span<const ForcePoint> points, const MassSchedul
   const std::size_t n = points.size(), nm = vehicle.motors.size();
   std::vector<Burning> burning(n);
   for (std::size_t k = 0; k < n; ++k) burning[k] = burning_at(vehicle, points[k].time);
-  const auto vacuum = [&](std::size_t k, double m) {
-    return thrust_at(points[k], m).value + points[k].pressure * burning[k].exit_area;
+  // What point k gives at mass m: the thrust, the vacuum thrust, the mass flow, and whether it
+  // flows (where it does not, its derivatives are 0).
+  struct AtMass {
+    Thrust thrust;
+    double vacuum = 0.0, flow = 0.0;
+    bool flowing = false;
   };
-  const auto mass_flow = [&](std::size_t k, double m) { return burning[k].flow_per_newton * std::max(0.0, vacuum(k, m)); };
-  // d(mass flow)/dm of motor i's share at point k (0 where the flow is off).
-  const auto flow_per_kg = [&](std::size_t k, double m, std::size_t i) {
-    if (!(burning[k].flow_per_newton > 0.0) || !(vacuum(k, m) > 0.0)) return 0.0;
-    return burning[k].flow_per_newton * burning[k].share[i] * thrust_at(points[k], m).per_kg;
+  const auto at_mass = [&](std::size_t k, double m) {
+    AtMass a;
+    a.thrust = thrust_at(points[k], m);
+    a.vacuum = a.thrust.value + points[k].pressure * burning[k].exit_area;
+    a.flow = burning[k].flow_per_newton * std::max(0.0, a.vacuum);
+    a.flowing = burning[k].flow_per_newton > 0.0 && a.vacuum > 0.0;
+    return a;
   };
-  const auto flow_per_sd = [&](std::size_t k, double m, std::size_t i) {  // per unit of f's error
-    if (!(burning[k].flow_per_newton > 0.0) || !(vacuum(k, m) > 0.0)) return 0.0;
-    return burning[k].flow_per_newton * burning[k].share[i] * m * points[k].specific_force_sd;
+  // d(mass flow)/dm of motor i's share at point k, and per unit of f's error.
+  const auto flow_per_kg = [&](std::size_t k, const AtMass& a, std::size_t i) {
+    return a.flowing ? burning[k].flow_per_newton * burning[k].share[i] * a.thrust.per_kg : 0.0;
+  };
+  const auto flow_per_sd = [&](std::size_t k, const AtMass& a, double m, std::size_t i) {
+    return a.flowing ? burning[k].flow_per_newton * burning[k].share[i] * m * points[k].specific_force_sd : 0.0;
   };
 
   // Per motor: propellant burnt, its sensitivity to the liftoff mass and its error from the
@@ -85,9 +94,11 @@ MassHistory mass_recursion(std::span<const ForcePoint> points, const MassSchedul
             h.warnings.push_back("the data has a gap from " + std::to_string(t0) + " s to " + std::to_string(t1) +
                                  " s in which " + mo.name + " burns nominally: the mass is carried across it as a coast");
       } else {
-        const double f0 = mass_flow(k - 1, m);
+        const AtMass a0 = at_mass(k - 1, m);
+        const double f0 = a0.flow;
         const double m1 = m - dt * f0;
-        const double f1 = mass_flow(k, m1);
+        const AtMass a1 = at_mass(k, m1);
+        const double f1 = a1.flow;
         double attached_sens = 1.0;  // dm(t0)/dm(0)
         for (std::size_t i = 0; i < nm; ++i)
           if (vehicle.attached(vehicle.motors[i].element, t0)) attached_sens -= sens[i];
@@ -95,8 +106,8 @@ MassHistory mass_recursion(std::span<const ForcePoint> points, const MassSchedul
           const double step = 0.5 * dt * (f0 * burning[k - 1].share[i] + f1 * burning[k].share[i]);
           consumed[i] += step;
           dm += step;
-          sens[i] += 0.5 * dt * (flow_per_kg(k - 1, m, i) + flow_per_kg(k, m1, i)) * attached_sens;
-          data_sd[i] += 0.5 * dt * (flow_per_sd(k - 1, m, i) + flow_per_sd(k, m1, i));
+          sens[i] += 0.5 * dt * (flow_per_kg(k - 1, a0, i) + flow_per_kg(k, a1, i)) * attached_sens;
+          data_sd[i] += 0.5 * dt * (flow_per_sd(k - 1, a0, m, i) + flow_per_sd(k, a1, m1, i));
         }
       }
       m -= dm;
@@ -116,14 +127,15 @@ MassHistory mass_recursion(std::span<const ForcePoint> points, const MassSchedul
         sd_data += data_sd[i];
       }
     const double m_sd = std::hypot(sensitivity * o.liftoff_mass_sd, sd_data);
-    const Thrust t = thrust_at(points[k], m);
+    const AtMass a = at_mass(k, m);
+    const Thrust& t = a.thrust;
     h.mass.push_back(m);
     h.mass_sd.push_back(m_sd);
     h.thrust.push_back(t.value);
     h.thrust_vector.push_back(t.vector);
     h.thrust_sd.push_back(std::hypot(m * points[k].specific_force_sd, t.per_kg * m_sd));
-    h.vacuum_thrust.push_back(vacuum(k, m));
-    h.mass_flow.push_back(mass_flow(k, m));
+    h.vacuum_thrust.push_back(a.vacuum);
+    h.mass_flow.push_back(a.flow);
   }
   h.consumed = consumed;
   h.consumed_sd = data_sd;

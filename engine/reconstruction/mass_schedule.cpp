@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "aero/zero_lift_drag.hpp"
+#include "vehicle/aero_body.hpp"
 #include "vehicle/vehicle_system.hpp"
 
 namespace fp::reconstruction {
@@ -117,16 +118,36 @@ MassSchedule nominal_schedule(const vehicle::VehicleModel& model) {
   return s;
 }
 
-double zero_lift_drag_force(const MassSchedule& s, double t, double mach, double q) {
-  double force = 0.0;
+namespace {
+
+/// f(body, powered) for each aero body attached at t (powered: its motor burns).
+template <class F>
+void for_attached_bodies(const MassSchedule& s, double t, F&& f) {
   for (std::size_t b = 0; b < s.aero_bodies.size(); ++b) {
     if (!s.attached(s.aero_body_element[b], t)) continue;
     const vehicle::AeroBody& body = s.aero_bodies[b];
-    const bool powered = body.powering_motor >= 0 && s.motors[static_cast<std::size_t>(body.powering_motor)].burning(t);
+    f(body, body.powering_motor >= 0 && s.motors[static_cast<std::size_t>(body.powering_motor)].burning(t));
+  }
+}
+
+}  // namespace
+
+double zero_lift_drag_force(const MassSchedule& s, double t, double mach, double q) {
+  double force = 0.0;
+  for_attached_bodies(s, t, [&](const vehicle::AeroBody& body, bool powered) {
     const aero::BodyGeometry& g = body.aero.geometry();
     force += aero::zero_lift_drag(g, mach, q, powered).total() * q * g.reference_area();
-  }
+  });
   return force * s.drag_scale;
+}
+
+Eigen::Vector3d aero_force_b(const MassSchedule& s, double t, const dynamics::FlightConditions& fc) {
+  const aero::Incidence incidence = aero::incidence(fc.total_alpha);  // the same for every body
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  for_attached_bodies(s, t, [&](const vehicle::AeroBody& body, bool powered) {
+    force += vehicle::aero_body_wrench(body, s.cp, fc, incidence, Eigen::Vector3d::Zero(), powered, s.drag_scale).force_i;
+  });
+  return force;
 }
 
 }  // namespace fp::reconstruction

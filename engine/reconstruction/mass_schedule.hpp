@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/flight_conditions.hpp"
 #include "vehicle/vehicle_model.hpp"
 
 namespace fp::reconstruction {
@@ -63,5 +64,9 @@ MassSchedule nominal_schedule(const vehicle::VehicleModel& model);
 /// sum of C_D0 q S_ref (thesis drag model, aero::zero_lift_drag; powered base drag while the
 /// body's motor burns), times the vehicle's drag scale.
 double zero_lift_drag_force(const MassSchedule& s, double t, double mach, double q);
+/// Aerodynamic force (N, body axes) of the bodies attached at t in the flight conditions fc
+/// (vehicle::aero_body_wrench at one incidence for all of them; the axial part times the drag
+/// scale).
+Eigen::Vector3d aero_force_b(const MassSchedule& s, double t, const dynamics::FlightConditions& fc);
 
 }  // namespace fp::reconstruction

@@ -138,7 +138,9 @@ StateReconstruction reconstruct_state(const StateSeries& track, const MassSchedu
     FitOptions f;
     f.bandwidth = r.position_bandwidth;
     if (with_velocity) {
-      const SmoothedSeries p = smooth(t, pos[cc], segments, grid, f);
+      FitOptions fp = f;  // the positions' values alone: no errors, no slope bias correction
+      fp.errors = false;
+      const SmoothedSeries p = smooth(t, pos[cc], segments, grid, fp, 0.0);
       f.bandwidth = r.velocity_bandwidth;
       const SmoothedSeries v = smooth(t, vel[cc], segments, grid, f);
       for (std::size_t k = 0; k < grid.size(); ++k) {
@@ -200,14 +202,8 @@ StateReconstruction reconstruct_state(const StateSeries& track, const MassSchedu
       fc.dynamic_pressure = q;
       fc.mach = mach;
       fc.total_alpha = airspeed > 0.0 ? std::acos(std::clamp(fc.v_air_b.x() / airspeed, -1.0, 1.0)) : 0.0;
-      Eigen::Vector3d force_b = Eigen::Vector3d::Zero();
-      for (std::size_t b = 0; b < vehicle.aero_bodies.size(); ++b) {
-        if (!vehicle.attached(vehicle.aero_body_element[b], time)) continue;
-        const vehicle::AeroBody& body = vehicle.aero_bodies[b];
-        const bool powered = body.powering_motor >= 0 && vehicle.motors[static_cast<std::size_t>(body.powering_motor)].burning(time);
-        force_b += vehicle::aero_body_wrench(body, vehicle.cp, fc, Eigen::Vector3d::Zero(), powered, vehicle.drag_scale).force_i;
-      }
-      f.aero_force = cgb * force_b;
+      // The fields aero_body_wrench reads (the air velocity in B, its speed, q, Mach, alpha_t).
+      f.aero_force = cgb * aero_force_b(vehicle, time, fc);
       drag = -f.aero_force.dot(u);
       // The error of f along the thrust, taken along the body axis (the thrust's direction but
       // for the gimbal angle).

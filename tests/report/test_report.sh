@@ -7,10 +7,7 @@
 set -euo pipefail
 fp=$1; src=$2; tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 py=/usr/bin/python3
-pass=0; fail=0
-ok() { echo "ok: $1"; pass=$((pass+1)); }
-bad() { echo "FAILED: $1"; fail=$((fail+1)); }
-check() { if eval "$2"; then ok "$1"; else bad "$1"; fi; }
+source "$(dirname "$0")/../support/checks.sh"
 t0=$(date +%s)
 
 check "plotting helpers: unit tests" "$py $src/tests/report/test_plots.py $src"

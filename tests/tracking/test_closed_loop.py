@@ -15,9 +15,12 @@ Tracking cases (tests/tracking/tools/track_from_flight.py adds the noise, seeded
   of the noise;
 - "tracking radar": positions alone, 10 m, 20 Hz, no attitude (as a skin track gives).
 Errors are relative, over the strap-on phase (2-62 s), the core's (65-262 s) and the second
-stage's (279-714 s), a second clear of each event. Each bound below is 2-5 times the measured
-figure of the README's table.
+stage's (279-714 s), a second clear of each event. Each bound below is at least twice the
+measured figure of the README's table, most 2-5 times; a few are looser (the mass on exact data
+~25 times, the 4x-noise core ~16 times, the re-flown state and orbit ~10 times), set for what a
+user needs of them rather than for the figure.
 """
+import re
 import subprocess
 import sys
 import tempfile
@@ -108,7 +111,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         flight = tmp / "flight.h5"
-        run(fp, "simulate", config, "--set", "output.sample_interval=0.05", "--out", flight)
+        flown = run(fp, "simulate", config, "--set", "output.sample_interval=0.05", "--out", flight)
         run(sys.executable, noise, flight, tmp / "gps.csv", "--position-sd", "2", "--velocity-sd", "0.05",
             "--attitude-sd", "0.1", "--seed", "1")
         run(sys.executable, noise, flight, tmp / "gps4.csv", "--position-sd", "8", "--velocity-sd", "0.2",
@@ -195,7 +198,6 @@ def main():
         recon = results["GPS + attitude"][1]
         paste_curves(config, recon.with_suffix(".yaml"), recon, refly)
         text = run(fp, "simulate", refly, "--set", "output.sample_interval=0.05", "--out", tmp / "refly.h5")
-        nominal = run(fp, "simulate", config)
         # The thrust is right to 0.01-0.2 % rms (above), so the velocity gained should be right to
         # about 0.1 %: the bound on the re-flown velocity's error.
         for when, limit_r in [(62.0, 50.0), (262.0, 500.0)]:
@@ -205,9 +207,7 @@ def main():
             print(f"re-flown at {when:.0f} s: position {dr:.1f} m, velocity {dv:.3f} m/s ({dv / np.linalg.norm(v0):.1e}) from the flight")
             check(f"re-flown trajectory at {when:.0f} s within {limit_r:.0f} m and 0.1 % of the speed",
                   dr < limit_r and dv < 1e-3 * np.linalg.norm(v0))
-        import re
-
-        orbit = [tuple(map(float, re.search(r"perigee (\S+) km, apogee (\S+) km", s).groups())) for s in (nominal, text)]
+        orbit = [tuple(map(float, re.search(r"perigee (\S+) km, apogee (\S+) km", s).groups())) for s in (flown, text)]
         print(f"orbit: flown {orbit[0][0]:.1f} x {orbit[0][1]:.1f} km, re-flown {orbit[1][0]:.1f} x {orbit[1][1]:.1f} km")
         check("re-flown orbit within 2 km of the flown one", abs(orbit[0][0] - orbit[1][0]) < 2 and abs(orbit[0][1] - orbit[1][1]) < 2)
     print(f"{len(failures)} failed")

@@ -21,19 +21,15 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 std::string format_of(const std::string& track, const std::string& given) {
   if (!given.empty()) {
     if (given != "webcast" && given != "csv" && given != "h5")
       throw std::runtime_error("--format: '" + given + "' is not a known track format (webcast, csv, h5)");
     return given;
   }
-  if (ends_with(track, ".json")) return "webcast";
-  if (ends_with(track, ".csv")) return "csv";
-  if (ends_with(track, ".h5") || ends_with(track, ".hdf5")) return "h5";
+  if (track.ends_with(".json")) return "webcast";
+  if (track.ends_with(".csv")) return "csv";
+  if (track.ends_with(".h5") || track.ends_with(".hdf5")) return "h5";
   throw std::runtime_error(track + ": cannot tell the track's format from its name; give --format webcast|csv|h5");
 }
 

@@ -233,11 +233,10 @@ Reconstruction reconstruct(const StateTrack& input, const std::string& name,
   track.time = input.time;
   if (input.frame == TrackFrame::eci) {
     const frames::EarthRotation earth(*input.epoch, true);
-    const Eigen::Vector3d w(0.0, 0.0, earth.rate());
     for (std::size_t k = 0; k < input.time.size(); ++k) {
       const Eigen::Matrix3d c_gi = earth.c_gi(input.time[k]);
       track.position.push_back(c_gi * input.position[k]);
-      if (!input.velocity.empty()) track.velocity.push_back(c_gi * (input.velocity[k] - (c_gi.transpose() * w).cross(input.position[k])));
+      if (!input.velocity.empty()) track.velocity.push_back(earth.velocity_to_g(input.position[k], input.velocity[k], input.time[k]));
       if (!input.attitude.empty()) track.attitude.push_back(Eigen::Quaterniond(c_gi * input.attitude[k].toRotationMatrix()));
     }
   } else {
@@ -258,11 +257,12 @@ Reconstruction reconstruct(const StateTrack& input, const std::string& name,
   so.liftoff_mass_sd = r.liftoff_mass_sd = o.liftoff_mass_sd;
   start(r, *prepared.vehicle);
   reconstruction::StateReconstruction s;
+  std::vector<reconstruction::Kink> kinks;
   try {
     // Once for the kinks (the schedule moves to them), then with them as given breaks.
     s = reconstruction::reconstruct_state(track, r.schedule, *prepared.environment, so);
     move_to_events(r, s.kinks, o.event_window);
-    const std::vector<reconstruction::Kink> kinks = s.kinks;
+    kinks = s.kinks;
     so.find_kinks = false;
     for (const auto& k : kinks) so.breaks.push_back(k.time);
     // A jettison moves the tracked centre of mass of what flies on (a step of the position):
@@ -272,11 +272,8 @@ Reconstruction reconstruct(const StateTrack& input, const std::string& name,
     so.position_bandwidth = s.position_bandwidth;
     so.velocity_bandwidth = s.velocity_bandwidth;
     s = reconstruction::reconstruct_state(track, r.schedule, *prepared.environment, so);
-    s.kinks = kinks;
-    r.profile = s.profile;
     fit_jointly(r, o, [&](const reconstruction::MassSchedule& schedule) {
       s = reconstruction::reconstruct_state(track, schedule, *prepared.environment, so);
-      s.kinks = kinks;
       return s.profile;
     });
   } catch (const std::invalid_argument& e) {
@@ -285,14 +282,13 @@ Reconstruction reconstruct(const StateTrack& input, const std::string& name,
   r.kind = s.attitude_used ? "3-D with attitude" : "3-D, zero angle of attack";
   r.profile = s.profile;
   r.smoothing.series = s.series;
-  r.smoothing.kinks = s.kinks;
+  r.smoothing.kinks = kinks;  // the first pass's: the later ones take them as breaks
   r.smoothing.breaks = s.breaks;
   r.smoothing.speed.bandwidth = s.velocity_bandwidth;
   r.smoothing.altitude.bandwidth = s.position_bandwidth;
   r.thrust_vector = s.thrust_vector;
   r.thrust_angle = s.thrust_angle;
   r.lateral_force = s.lateral_force;
-  r.attitude_used = s.attitude_used;
   r.warnings = s.warnings;
   finish(r);
   r.assumptions = {

@@ -72,7 +72,6 @@ struct Reconstruction {
   /// attitude), the lateral force the zero-angle-of-attack assumption leaves (N).
   std::vector<Eigen::Vector3d> thrust_vector;
   std::vector<double> thrust_angle, lateral_force;
-  bool attitude_used = false;
   std::optional<FittedValue> fitted;
   std::vector<std::string> assumptions, warnings;
 };

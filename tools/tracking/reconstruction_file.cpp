@@ -94,7 +94,8 @@ void write_reconstruction(const std::string& path, const Reconstruction& r, cons
   H5::Group burns = f.createGroup("/burns");
   std::vector<std::string> names;
   std::vector<double> ni, nb, ig, bo, ig_data, fromdata, load, used, scale, stretch, residual, isp;
-  for (const BurnWindow& b : r.burns) {
+  for (std::size_t k = 0; k < r.burns.size(); ++k) {  // a burn window per motor, in the schedule's order
+    const BurnWindow& b = r.burns[k];
     names.push_back(b.motor);
     ni.push_back(b.nominal_ignition);
     nb.push_back(b.nominal_burnout);
@@ -105,7 +106,7 @@ void write_reconstruction(const std::string& path, const Reconstruction& r, cons
     load.push_back(b.propellant);
     used.push_back(b.consumed);
     scale.push_back(b.scale);
-    isp.push_back(r.schedule.motors[names.size() - 1].isp_vacuum);
+    isp.push_back(r.schedule.motors[k].isp_vacuum);
     stretch.push_back(b.stretch);
     residual.push_back(b.shape_residual);
   }
@@ -118,7 +119,7 @@ void write_reconstruction(const std::string& path, const Reconstruction& r, cons
   column(burns, "burnout_from_data", fromdata, "1", "1: moved to a kink of the speed");
   column(burns, "propellant", load, "kg", "loaded (vehicle file)");
   column(burns, "consumed", used, "kg", "burnt, reconstructed (Eq. 4-5)");
-  column(burns, "isp_vacuum", isp, "s", "vacuum Isp (vehicle file)");
+  column(burns, "isp_vacuum", isp, "s", "vacuum Isp as used (the vehicle file's, or the --fit-isp estimate)");
   column(burns, "scale", scale, "1", "T_vac(tau) = scale F(tau / stretch) against the file's curve F: the thrust dispersion's scale");
   column(burns, "stretch", stretch, "1", "the burn's length over the file's");
   column(burns, "shape_residual", residual, "1", "rms of T_vac - scale F(tau / stretch) over its mean");
