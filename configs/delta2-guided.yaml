@@ -90,7 +90,7 @@ vehicle:
     upfg:                      # closed loop from turn_end to insertion
       start: 116               # s
       cycle: 2.0               # s, the major cycle (the Shuttle's PEG: 1.92 s); each cycle ends an integration step
-      slew_rate_dps: 2         # the command turns to each new law (the first from the programme's) at most this fast
+      slew_rate_dps: 2         # each new law blends in over the cycle (C1), longer where its turn would pass this rate
       freeze_tgo: 4            # s: steering held in the last seconds
       shutdown_impulse: 0      # N s after the cutoff command (not modelled for the AJ10 here)
       target: {perigee_km: 185, apogee_km: 185, inclination_deg: 28.6, pass: ascending}

@@ -21,13 +21,7 @@ double mach_number(const dynamics::Environment& env, double t, const dynamics::S
 }
 
 EventAir event_air(const dynamics::Environment& env, double t, const dynamics::State& x) {
-  const dynamics::FlightConditions fc = dynamics::flight_conditions(env, t, x);
-  EventAir a;
-  a.altitude = fc.geodetic.altitude;
-  a.mach = fc.mach;
-  a.q_alpha = fc.dynamic_pressure * fc.total_alpha;
-  a.vertical_speed = fc.geodetic.up().dot(fc.v_g);
-  return a;
+  return dynamics::event_air(dynamics::flight_conditions(env, t, x));
 }
 
 double FlightEvents::g(int i, double t, const dynamics::State& x) const {

@@ -3,48 +3,29 @@
 /// terrain height, falling, terminal), apogee (vertical Earth-relative speed, falling), and the
 /// crossings of the models' breakpoints in altitude and Mach (the stepper restarts there).
 #include "dynamics/environment.hpp"
+#include "dynamics/event_air.hpp"
 #include "dynamics/state.hpp"
 #include "mission/breakpoints.hpp"
 #include "propagation/propagate.hpp"
 
 namespace fp::mission {
 
-/// What the event functions need from the flight conditions at one point.
-struct EventAir {
-  double altitude = 0.0;        ///< m above the surface (geodetic)
-  double mach = 0.0;
-  double q_alpha = 0.0;         ///< Pa rad, dynamic pressure times total angle of attack
-  double vertical_speed = 0.0;  ///< m/s, geodetic-up component of the Earth-relative velocity
-};
+using dynamics::EventAir;
+using dynamics::EventAirCache;
+/// The event air at (t, x), formed anew.
 EventAir event_air(const dynamics::Environment& env, double t, const dynamics::State& x);
-
-/// event_air for the last (t, x) asked: the propagator evaluates every g at the same point at a
-/// step's end, so the flight conditions are computed once for all of them.
-class EventAirCache {
- public:
-  const EventAir& at(const dynamics::Environment& env, double t, const dynamics::State& x) const {
-    if (!(t == t_ && x == x_)) {
-      air_ = event_air(env, t, x);
-      t_ = t;
-      x_ = x;
-    }
-    return air_;
-  }
-
- private:
-  mutable double t_ = -1e300;
-  mutable dynamics::State x_ = dynamics::State::Constant(1e300);
-  mutable EventAir air_;
-};
 
 enum class EventKind { ground_impact, apogee, altitude_up, altitude_down, mach_up, mach_down };
 
 class FlightEvents {
  public:
-  /// `altitudes` (m) and `machs` are the breakpoints of the models flown.
+  /// `altitudes` (m) and `machs` are the breakpoints of the models flown; `air`, the cache the
+  /// flight's system stores its step ends in (its own if none).
   FlightEvents(const dynamics::Environment& env, const BreakpointBracket& altitudes,
-               const BreakpointBracket& machs)
-      : env_(&env), altitude_(altitudes), mach_(machs) {}
+               const BreakpointBracket& machs, const EventAirCache* air = nullptr)
+      : env_(&env), altitude_(altitudes), mach_(machs), air_(air ? air : &own_air_) {}
+  FlightEvents(const FlightEvents&) = delete;  // air_ may point into itself
+  FlightEvents& operator=(const FlightEvents&) = delete;
   int count() const { return 6; }
   EventKind kind(int i) const { return static_cast<EventKind>(i); }
   int direction(int i) const {
@@ -53,13 +34,16 @@ class FlightEvents {
   }
   double g(int i, double t, const dynamics::State& x) const;
   propagation::EventAction action(int i, double t, dynamics::State& x);
+  /// Its only restarts are at the models' knots, kinks of the right-hand side (propagate.hpp).
+  bool restart_at_kink() const { return true; }
   void initialize(double t, const dynamics::State& x);
 
  private:
-  const EventAir& air(double t, const dynamics::State& x) const { return air_.at(*env_, t, x); }
+  const EventAir& air(double t, const dynamics::State& x) const { return air_->at(*env_, t, x); }
   const dynamics::Environment* env_;
   BreakpointBracket altitude_, mach_;
-  EventAirCache air_;
+  EventAirCache own_air_;
+  const EventAirCache* air_;
 };
 
 /// Geodetic altitude above the terrain height (m).

@@ -14,6 +14,8 @@
 ///   void initialize(double t0, const State& x0);      // optional, called once at the start
 ///   double next_time() const;                         // optional: the next event known in
 ///                                                     // advance (a schedule); steps end on it
+///   bool restart_at_kink() const;                     // optional: the last action's restart
+///                                                     // is at a kink, not a jump (below)
 /// Observer concept:
 ///   void on_step(const Interp& dense, double t0, double t1);  // dense.state_at(t, out)
 ///   void on_event(int i, double t, const State& x);
@@ -86,19 +88,22 @@ Outcome<State> propagate_with(Driver& drv, const Sys& sys, Events& events, Obser
     out.x = x;
     return out;
   };
-  // After an event the stepper restarts with half the step it was taking. Most events are a
-  // kink or a jump (a guidance cycle's new command, a jettison) that the full step fails on,
-  // once or twice at 6 evaluations each; half the step passes, and the controller grows it
-  // again at once (the vehicle of the bundled sweep: 9 % fewer evaluations than the full
-  // step, and a quarter of it is no better).
-  auto restart = [&](double t, const State& x, double dt) {
-    drv.initialize(csys, x, t, std::clamp(0.5 * dt, std::min(s.initial_step, s.max_step), s.max_step));
+  // After a jump in the right-hand side (an ignition, a jettison, a failure's onset) the
+  // stepper restarts with half the step it was taking: the jump starts a transient (the TVC
+  // actuator's 0.1 s lag) that the full step fails on, once or twice at 6 evaluations each;
+  // half the step passes, and the controller grows it again at once. After a kink (a model's
+  // knot, a thrust-curve corner, a guidance cycle's C1 command) the solution on the far side
+  // is as smooth as before it, and the step it was taking goes on (the vehicle of the bundled
+  // sweep, 400 runs: 9 419 RHS a run with the full step after every restart, 9 794 with half).
+  auto restart = [&](double t, const State& x, double dt, bool kink) {
+    drv.initialize(csys, x, t,
+                   std::clamp(kink ? dt : 0.5 * dt, std::min(s.initial_step, s.max_step), s.max_step));
     for (int i = 0; i < n_events; ++i) g_prev[i] = events.g(i, t, x);
   };
   try {
     if (!x0.allFinite()) return fail(Status::nan_state, "initial state is not finite", t0, x0);
     if constexpr (requires { events.initialize(t0, x0); }) events.initialize(t0, x0);
-    restart(t0, x0, s.initial_step);
+    restart(t0, x0, s.initial_step, false);
     double t_last = t0;
     while (true) {
       if (out.steps >= s.max_steps)
@@ -107,10 +112,13 @@ Outcome<State> propagate_with(Driver& drv, const Sys& sys, Events& events, Obser
                     t_last, xa);
       // A step that would pass an event known in advance ends just past it instead (so the
       // crossing is seen despite rounding): no work past it is thrown away at the restart (the
-      // guidance cycles, ignitions, jettisons).
+      // guidance cycles, ignitions, jettisons). Within three steps of it the steps are evened
+      // out to end there, instead of full steps and a sliver (a 2 s guidance cycle flown in
+      // steps of 0.45 s: four of 0.5 s, not four of 0.45 s and one of 0.2 s).
       if constexpr (requires { events.next_time(); }) {
         const double tn = events.next_time(), reach = tn - t_last + 0.5 * s.event_time_tolerance;
-        if (tn > t_last && tn < t_end && reach < drv.dt()) drv.set_step(reach);
+        if (tn > t_last && tn < t_end && reach < 3.0 * drv.dt())
+          drv.set_step(reach / std::ceil(reach / drv.dt()));
       }
       try {
         drv.step(csys);
@@ -164,7 +172,7 @@ Outcome<State> propagate_with(Driver& drv, const Sys& sys, Events& events, Obser
 
       // The observer sees each piece of the step before the event acts on it, so what it
       // derives from the models (mass, thrust) belongs to the mode of that piece.
-      bool restarted = false;
+      bool restarted = false, proceeded = false;
       double t_seen = ta;
       for (int c = 0; c < n_cand; ++c) {
         const auto [ev, tc] = cand[c];
@@ -178,14 +186,19 @@ Outcome<State> propagate_with(Driver& drv, const Sys& sys, Events& events, Obser
         }
         const EventAction act = events.action(ev, tc, xc);
         observer.on_event(ev, tc, xc);
-        if (act == EventAction::proceed) continue;
+        if (act == EventAction::proceed) {
+          proceeded = true;
+          continue;
+        }
         if (act == EventAction::stop) {
           out.t = tc;
           out.x = xc;
           out.final_event = ev;
           return out;
         }
-        restart(tc, xc, drv.dt());  // a discontinuity: the stepper starts afresh
+        bool kink = false;
+        if constexpr (requires { events.restart_at_kink(); }) kink = events.restart_at_kink();
+        restart(tc, xc, drv.dt(), kink);  // a discontinuity: the stepper starts afresh
         xa = xc;
         t_last = tc;
         restarted = true;
@@ -193,6 +206,10 @@ Outcome<State> propagate_with(Driver& drv, const Sys& sys, Events& events, Obser
       }
       if (restarted) continue;
       observer.on_step(drv, t_seen, tb);
+      // An action that went on may have changed an event function (a schedule's next entry):
+      // the next step's crossings are judged from its value after the action.
+      if (proceeded)
+        for (int i = 0; i < n_events; ++i) g_now[i] = events.g(i, tb, xb);
       for (int i = 0; i < n_events; ++i) g_prev[i] = g_now[i];
       xa = drv.x1();
       t_last = drv.t1();

@@ -263,6 +263,7 @@ bool VehicleEvents::run_due(double t, VehicleState& x) {
   while (next_ < schedule_.size() && schedule_[next_].t <= t) {
     const Scheduled s = schedule_[next_++];
     const std::size_t k = static_cast<std::size_t>(s.index);
+    if (s.kind != corner && s.kind != guidance_kind) kink_ = false;
     if (s.kind == ignition) {
       --pending_ignitions_;
       mode_->burning[k] = true;
@@ -274,6 +275,8 @@ bool VehicleEvents::run_due(double t, VehicleState& x) {
     } else if (s.kind == jettison_kind) {
       jettison(k, t, x);
     } else if (s.kind == guidance_kind) {
+      // A cycle after the first blends its law in C1; the first starts from the attitude held.
+      if (!mode_->guided || !(model_->upfg.slew_rate > 0)) kink_ = false;
       if (!guidance_step(t, x)) return false;
     } else if (s.kind == guided_cutoff_kind) {
       guided_cutoff(t, x);
@@ -295,6 +298,7 @@ bool VehicleEvents::run_due(double t, VehicleState& x) {
 
 propagation::EventAction VehicleEvents::action(int i, double t, VehicleState& x) {
   using propagation::EventAction;
+  kink_ = i == altitude_up || i == altitude_down || i == mach_up || i == mach_down || i == schedule;
   switch (i) {
     case impact:
       impacted_ = true;
@@ -341,7 +345,11 @@ propagation::EventAction VehicleEvents::action(int i, double t, VehicleState& x)
       return EventAction::stop;
     }
   }
-  return EventAction::restart;
+  // Kinks alone at a scheduled time (thrust-curve corners, guidance cycles blended in C1): the
+  // step already ends on it, half the event tolerance past (propagate.hpp), and the derivative
+  // it carries there (FSAL) is the right-hand side after the kink to within the kink's change
+  // of slope over that 5e-10 s, so the stepper goes on without a restart or a new evaluation.
+  return kink_ && i == schedule ? EventAction::proceed : EventAction::restart;
 }
 
 }  // namespace fp::vehicle

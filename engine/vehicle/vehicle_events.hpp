@@ -1,7 +1,8 @@
 #pragma once
 /// Events of a launch-vehicle flight: ground impact, apogee, the models' breakpoints, the
 /// timeline (ignitions, cutoffs, jettisons, thrust-curve corners) and propellant depletion of
-/// each motor. Each discontinuity is published by what causes it and restarts the stepper.
+/// each motor. Each discontinuity is published by what causes it and restarts the stepper (a
+/// kink at a scheduled time lets it go on).
 /// A jettison moves the CM of the remaining stack (state reset) and hands the separated
 /// element over as a debris body to be flown on its own.
 #include <string>
@@ -42,6 +43,10 @@ class VehicleEvents {
   /// The time of the next scheduled event (the stepping loop ends a step on it).
   double next_time() const { return next_ < schedule_.size() ? schedule_[next_].t : kNever; }
   propagation::EventAction action(int i, double t, VehicleState& x);
+  /// The last action's restart is at a kink, a model's knot (not a jump: an ignition, a
+  /// jettison, the first guided command). Kinks at scheduled times (thrust-curve corners,
+  /// guidance cycles blended in C1) do not restart the stepper at all.
+  bool restart_at_kink() const { return kink_; }
   void initialize(double t, const VehicleState& x);
 
   bool impacted() const { return impacted_; }
@@ -83,9 +88,8 @@ class VehicleEvents {
   bool all_burned_out() const;
   bool last_stage_burning() const;  ///< a motor burns and no ignition is still to come
   const mission::EventAir& air(double t, const VehicleState& x) const {
-    return air_.at(system_->environment(), t, rigid_part(x));
+    return system_->event_air_cache().at(system_->environment(), t, rigid_part(x));
   }
-  mission::EventAirCache air_;
   void apply_failure(double t, VehicleState& x);
   // Closed-loop guidance (vehicle_guidance.cpp): a cycle (false: the guidance failed, stop),
   // the remaining burns as it models them, the cutoff it commands.
@@ -96,6 +100,7 @@ class VehicleEvents {
   std::string guidance_failure_;
   bool failed_ = false;  ///< a failure mode has set in
   bool over_capacity_noted_ = false;
+  bool kink_ = false;  ///< restart_at_kink()
   bool separates(std::size_t element) const;
 
   const VehicleSystem* system_;

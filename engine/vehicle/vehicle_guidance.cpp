@@ -141,16 +141,14 @@ bool VehicleEvents::guidance_step(double t, VehicleState& x) {
     timeline_.push_back({"guidance: the target needs more than the last stage can give", t, x});
     over_capacity_noted_ = true;
   }
-  // The first command blends from the attitude the vehicle holds; later ones from the last law.
-  if (first) {
-    mode_->previous_steering = guidance::Steering{};
-    mode_->previous_steering.lambda = c_ib(system_->environment(), x).col(0);  // the body X axis now
-  } else {
-    mode_->previous_steering = mode_->steering;
-  }
-  mode_->steering = s;
-  mode_->blend_start = t;
-  mode_->slew_rate = g.slew_rate;
+  // The first command blends from the attitude the vehicle holds; later ones from the command
+  // flown now (the last law, or a blend to it still under way), its rate included.
+  guidance::Steering from;
+  if (first)
+    from.lambda = c_ib(system_->environment(), x).col(0);  // the body X axis now
+  else
+    from = flown_steering(*mode_, t);
+  start_blend(*mode_, from, s, t, g.cycle, g.slew_rate);
   mode_->guided = true;
   const bool last_burn = stages.count == 1 || s.stages_used == 1;
   if (last_burn && s.tgo < g.cycle) {

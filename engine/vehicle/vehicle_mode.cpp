@@ -34,12 +34,36 @@ Eigen::Matrix3d turn_attitude(const VehicleMode& mode, double t) {
 
 Eigen::Vector3d guided_direction(const VehicleMode& mode, double t) {
   const Eigen::Vector3d now = mode.steering.direction(t);
-  if (!(mode.slew_rate > 0)) return now;
+  if (!(mode.blend_time > 0)) return now;
+  const double u = std::max(0.0, (t - mode.blend_start) / mode.blend_time);
+  if (u >= 1.0) return now;
   const Eigen::Vector3d before = mode.previous_steering.direction(t);
   const double angle = std::acos(std::clamp(before.dot(now), -1.0, 1.0));
-  const double allowed = mode.slew_rate * (t - mode.blend_start);
-  if (allowed >= angle || angle < 1e-12) return now;
-  return control::turn_towards(before, now, allowed);
+  if (angle < 1e-12) return now;
+  return control::turn_towards(before, now, u * u * (3.0 - 2.0 * u) * angle);
+}
+
+guidance::Steering flown_steering(const VehicleMode& mode, double t) {
+  if (!(mode.blend_time > 0) || t >= mode.blend_start + mode.blend_time) return mode.steering;
+  // Mid-blend: the direction and its rate there, by a central difference over +-1 ms, inside
+  // which the blend is smooth (its error is h^2/6 of the direction's third derivative).
+  constexpr double h = 1e-3;
+  guidance::Steering s;
+  s.valid = true;
+  s.t_lambda = s.t = t;
+  s.lambda = guided_direction(mode, t);
+  const Eigen::Vector3d rate = (guided_direction(mode, t + h) - guided_direction(mode, t - h)) / (2.0 * h);
+  s.lambda_dot = rate - s.lambda.dot(rate) * s.lambda;
+  return s;
+}
+
+void start_blend(VehicleMode& mode, const guidance::Steering& from, const guidance::Steering& to, double t,
+                 double cycle, double slew_rate) {
+  mode.previous_steering = from;
+  mode.steering = to;
+  mode.blend_start = t;
+  const double turn = std::acos(std::clamp(from.direction(t).dot(to.direction(t)), -1.0, 1.0));
+  mode.blend_time = slew_rate > 0 ? std::max(cycle, 1.5 * turn / slew_rate) : 0.0;
 }
 
 }  // namespace fp::vehicle

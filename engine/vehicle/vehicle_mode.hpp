@@ -26,9 +26,9 @@ struct VehicleMode {
   Eigen::Vector3d navigation_velocity_bias = Eigen::Vector3d::Zero();  ///< m/s
   guidance::Memory guidance_memory;    ///< what its cycles carry from one to the next
   guidance::Steering steering;         ///< the command of the last cycle, held until the next
-  guidance::Steering previous_steering;  ///< the one before: the command slews from it
+  guidance::Steering previous_steering;  ///< the command flown at the last update: the blend's start
   double blend_start = 0;   ///< s: time of the last update
-  double slew_rate = 0;     ///< rad/s: the command turns from the old law to the new at most this fast
+  double blend_time = 0;    ///< s the blend to the new law lasts (0: the new law at once)
   /// A malfunction turn: the attitude at onset (`turn_from`, C_IB) turned about `turn_axis`
   /// (inertial unit vector) at `turn_rate` (rad/s) since `turn_start` (s).
   bool turning = false;
@@ -43,11 +43,25 @@ struct VehicleMode {
 Eigen::Matrix3d turn_attitude(const VehicleMode& mode, double t);
 
 /// The guidance's thrust direction at t (inertial): the last cycle's law, reached from the
-/// previous cycle's by a rotation at slew_rate after the update, so the attitude command has no
-/// step (a step would kick the attitude loop and the actuator at every cycle) and a large
-/// change (the first command, a guidance that changes its mind) turns the vehicle at a rate its
-/// structure and the flight termination system accept. 0: no slew limit (the new law at once).
+/// command flown at the update (previous_steering) by a turn through the angle between them
+/// weighted by the smoothstep 3u^2 - 2u^3 of u = (t - blend_start) / blend_time. The command is
+/// continuous with its rate at both ends of the blend (C1): an update neither steps the attitude
+/// command (a step kicks the attitude loop and the actuator) nor steps its rate (a kink kicks
+/// the actuator's 0.1 s lag, whose transient the integrator must then resolve at every cycle).
+/// blend_time is the guidance cycle, or longer for a large change (the first command, a
+/// guidance that changes its mind) so that the turn's peak rate, 1.5 angle / blend_time, stays
+/// within the slew rate the structure and the flight termination system accept.
 Eigen::Vector3d guided_direction(const VehicleMode& mode, double t);
+
+/// The command flown at t as a law of its own: its direction and rate there (a blend under way
+/// included), the start of the next blend.
+guidance::Steering flown_steering(const VehicleMode& mode, double t);
+
+/// A guidance update at t: the command blends from `from` (flown_steering, or the attitude held
+/// at the first) to `to` over `cycle`, or longer where the turn's peak rate would pass
+/// `slew_rate` (rad/s); slew_rate 0: `to` at once.
+void start_blend(VehicleMode& mode, const guidance::Steering& from, const guidance::Steering& to, double t,
+                 double cycle, double slew_rate);
 
 /// The mode at liftoff: everything attached, motors ignited at t = 0 burning.
 VehicleMode initial_mode(const VehicleModel& model);

@@ -63,7 +63,7 @@ struct PoweredGuidance {
   bool enabled = false;
   double start = kNever;         ///< s after liftoff: the first cycle (converged at once)
   double cycle = 1.0;            ///< s: the major cycle
-  double slew_rate = 0.0349;     ///< rad/s (2 deg/s): the command turns to each new law at most this fast
+  double slew_rate = 0.0349;     ///< rad/s (2 deg/s): a new law blends in at most this fast (over the cycle or longer)
   double perigee_altitude = 0;   ///< m above the equatorial radius: insertion at perigee
   double apogee_altitude = 0;    ///< m
   double inclination = 0;        ///< rad: the plane through the pad at liftoff

@@ -74,6 +74,7 @@ void VehicleSystem::evaluate(const VehicleState& x, double t, VehicleState& dxdt
   const mass::MassState ms =
       mode.stack.evaluate(std::span<const mass::PropellantState>(tanks.data(), mode.stack.tank_count()));
   const dynamics::FlightConditions fc = dynamics::flight_conditions(*env_, t, x);
+  air_.store(t, rigid_part(x), fc);
   const Eigen::Vector3d w = x.segment<3>(dynamics::idx::rate);
   const double gimbal_pitch = x[kGimbal], gimbal_yaw = x[kGimbal + 1];
 

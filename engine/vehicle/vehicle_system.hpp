@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "dynamics/environment.hpp"
+#include "dynamics/event_air.hpp"
 #include "dynamics/flight_conditions.hpp"
 #include "mass/mass_properties.hpp"
 #include "vehicle/vehicle_mode.hpp"
@@ -39,12 +40,15 @@ class VehicleSystem {
   const dynamics::Environment& environment() const { return *env_; }
   const VehicleModel& model() const { return *model_; }
   const VehicleMode& mode() const { return *mode_; }
+  /// The event air of the last evaluation (event_air.hpp).
+  const dynamics::EventAirCache& event_air_cache() const { return air_; }
 
  private:
   void evaluate(const VehicleState& x, double t, VehicleState& dxdt, VehicleDiagnostics* d) const;
   std::shared_ptr<const dynamics::Environment> env_;
   std::shared_ptr<const VehicleModel> model_;
   const VehicleMode* mode_;
+  dynamics::EventAirCache air_;
 };
 
 /// Propellant states (mass, rate, rate of rate) of every tank for state x at time t.

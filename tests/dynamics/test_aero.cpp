@@ -16,18 +16,26 @@ TEST_CASE("C_D table interpolates linearly and holds its ends") {
   CHECK_THROWS_AS(dynamics::DragCoefficient({0.0}, {-0.1}), std::invalid_argument);
 }
 
-TEST_CASE("a body at rest over a rotating Earth feels the wind, not its inertial speed") {
+namespace {
+/// A drag sphere in US76 over the rotating WGS84 Earth, off Cape Canaveral.
+mission::MissionSpec cape_sphere(double altitude, double speed) {
   mission::MissionSpec s = test::vacuum_sphere_spec();
   s.environment.shape = mission::EnvironmentSpec::Shape::wgs84;
   s.environment.rotation = true;
   s.environment.atmosphere.kind = mission::AtmosphereSpec::Kind::us76;
-  s.environment.wind = {{0.0, 10.0, 0.0}, {1e5, 10.0, 0.0}};  // 10 m/s from the west
   s.initial.latitude = 28.5 * test::kDeg;
   s.initial.longitude = -80 * test::kDeg;
-  s.initial.altitude = 1000.0;
-  s.initial.speed = 0.0;
+  s.initial.altitude = altitude;
+  s.initial.speed = speed;
   s.body.cd = {1.0};
   s.body.reference_area = 2.0;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("a body at rest over a rotating Earth feels the wind, not its inertial speed") {
+  mission::MissionSpec s = cape_sphere(1000.0, 0.0);
+  s.environment.wind = {{0.0, 10.0, 0.0}, {1e5, 10.0, 0.0}};  // 10 m/s from the west
   const mission::Simulation sim = test::simulation(s);
   const dynamics::FlightConditions fc = sim.system.conditions(0.0, sim.x0);
   CHECK(fc.airspeed == Approx(10.0).epsilon(1e-9));  // inertial speed ~408 m/s is irrelevant
@@ -62,4 +70,25 @@ TEST_CASE("lift is normal to the air velocity, towards the nose side; CP offset 
   CHECK(lift.z() < 0.0);  // up in body axes when the air comes from below
   // With the CP aft of the CM the pitching moment is restoring: nose down for alpha > 0.
   CHECK(w.torque_b.y() < 0.0);
+}
+
+TEST_CASE("the event air of a step's end is the system's last evaluation, and anew elsewhere") {
+  const mission::Simulation sim = test::simulation(cape_sphere(20000.0, 900.0));
+  dynamics::State x = sim.x0, dxdt;
+  sim.system(x, dxdt, 3.0);
+  const dynamics::EventAirCache& cache = sim.system.event_air_cache();
+  const dynamics::EventAir fresh = mission::event_air(*sim.environment, 3.0, x);
+  const dynamics::EventAir& stored = cache.at(*sim.environment, 3.0, x);
+  CHECK(stored.altitude == fresh.altitude);  // the same computation: bit for bit
+  CHECK(stored.mach == fresh.mach);
+  CHECK(stored.q_alpha == fresh.q_alpha);
+  CHECK(stored.vertical_speed == fresh.vertical_speed);
+  CHECK(stored.altitude == Approx(20000.0).margin(1e-6));
+  CHECK(stored.mach == sim.system.conditions(3.0, x).mach);
+  // A point the system did not evaluate (a root search's) is formed anew, not read stale.
+  x[2] += 100.0;
+  const dynamics::EventAir moved = mission::event_air(*sim.environment, 3.0, x);
+  CHECK(cache.at(*sim.environment, 3.0, x).altitude == moved.altitude);
+  CHECK(moved.altitude != fresh.altitude);
+  CHECK(cache.at(*sim.environment, 3.5, x).altitude == mission::event_air(*sim.environment, 3.5, x).altitude);
 }

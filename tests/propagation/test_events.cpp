@@ -225,18 +225,21 @@ TEST_CASE("dopri5 where stability bounds the step: few rejected steps, and the c
 
 namespace {
 /// Times known in advance (a schedule, as the guidance cycles are): the stepping loop ends a
-/// step on each; the event itself changes nothing (proceed).
+/// step on each; the event itself changes nothing (proceed), or restarts the stepper as at a
+/// kink (the right-hand side continuous there, as at a model's knot) or at a jump.
 struct Schedule {
   double period = 0.37;
+  bool restart = false, kink = true;
   int next = 1;
   int count() const { return 1; }
   double g(int, double t, const State2&) const { return t - next * period; }
   int direction(int) const { return +1; }
   EventAction action(int, double, State2&) {
     ++next;
-    return EventAction::proceed;
+    return restart ? EventAction::restart : EventAction::proceed;
   }
   double next_time() const { return next * period; }
+  bool restart_at_kink() const { return kink; }
 };
 struct StepEnds {
   std::vector<double> ends;
@@ -280,4 +283,82 @@ TEST_CASE("dopri5 shortens a step to end on a scheduled time without re-evaluati
   std::sort(points.begin(), points.end());
   CHECK(std::adjacent_find(points.begin(), points.end()) == points.end());
   CHECK(out.rhs_evaluations == static_cast<std::int64_t>(points.size()));
+}
+
+namespace {
+/// Every accepted step, its start and size.
+struct Steps {
+  std::vector<std::pair<double, double>> steps;
+  template <class D>
+  void on_step(const D& d, double, double) {
+    if (steps.empty() || steps.back().first != d.t0()) steps.emplace_back(d.t0(), d.t1() - d.t0());
+  }
+  void on_event(int, double, const State2&) {}
+};
+Settings lag_settings() {
+  Settings s;
+  s.rel_tol = 1e-7;
+  s.abs_tol = 1e-4;
+  s.max_step = 5.0;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("the steps before a scheduled time are evened out to end on it, without a sliver") {
+  // The lag's step is bound near 0.33 s; a period of 1.37 s is 4.2 such steps, so full steps
+  // and the remainder would leave a step of ~0.07 s before every entry.
+  const Lag lag;
+  Schedule schedule{1.37, true};
+  Steps obs;
+  const Settings s = lag_settings();
+  const auto out = propagate(lag, schedule, obs, State2(1.0, 0.0), 0.0, 60.0, s);
+  REQUIRE(out.status == Status::completed);
+  CHECK(std::abs(out.x[0] - lag.exact(60.0)) < s.abs_tol);
+  std::vector<double> sizes;
+  for (const auto& [t0, h] : obs.steps)
+    if (t0 > 2.0 && t0 + h < 59.0) sizes.push_back(h);
+  REQUIRE(sizes.size() > 100);
+  std::vector<double> sorted = sizes;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  const auto slivers = std::count_if(sizes.begin(), sizes.end(), [&](double h) { return h < 0.45 * median; });
+  INFO(sizes.size() << " steps, median " << median << " s, shortest " << sorted.front() << " s");
+  CHECK(slivers == 0);
+  CHECK(schedule.next > 40);  // every entry was seen
+}
+
+TEST_CASE("after a kink the stepper goes on with its step; after a jump with half of it") {
+  const Lag lag;
+  const Settings s = lag_settings();
+  auto first_after_restart = [&](bool kink, std::int64_t& rhs) {
+    Schedule schedule{1.37, true, kink};
+    Steps obs;
+    const auto out = propagate(lag, schedule, obs, State2(1.0, 0.0), 0.0, 60.0, s);
+    REQUIRE(out.status == Status::completed);
+    CHECK(std::abs(out.x[0] - lag.exact(60.0)) < s.abs_tol);
+    rhs = out.rhs_evaluations;
+    // The first step after each entry against the median step (the lag's stability bound).
+    std::vector<double> sizes;
+    for (const auto& st : obs.steps) sizes.push_back(st.second);
+    std::sort(sizes.begin(), sizes.end());
+    const double median = sizes[sizes.size() / 2];
+    double sum = 0;
+    int n = 0;
+    for (const auto& [t0, h] : obs.steps) {
+      const double m = std::round(t0 / schedule.period);
+      if (m < 2 || std::abs(t0 - m * schedule.period) > 1e-6) continue;
+      sum += h / median;
+      ++n;
+    }
+    REQUIRE(n > 30);
+    return sum / n;
+  };
+  std::int64_t rhs_kink = 0, rhs_jump = 0;
+  const double kink = first_after_restart(true, rhs_kink), jump = first_after_restart(false, rhs_jump);
+  INFO("first step after an entry over the median step: kink " << kink << ", jump " << jump
+                                                                    << "; RHS " << rhs_kink << " and " << rhs_jump);
+  // Half the proposal after the last (shortened) step before the entry: ~0.8 of the median.
+  CHECK(kink > 0.9);
+  CHECK(jump < 0.85);
+  CHECK(rhs_kink < rhs_jump);
 }
