@@ -20,12 +20,10 @@ enum class EventKind { ground_impact, apogee, altitude_up, altitude_down, mach_u
 class FlightEvents {
  public:
   /// `altitudes` (m) and `machs` are the breakpoints of the models flown; `air`, the cache the
-  /// flight's system stores its step ends in (its own if none).
+  /// flight's system stores its evaluations in (BallisticSystem::event_air_cache).
   FlightEvents(const dynamics::Environment& env, const BreakpointBracket& altitudes,
-               const BreakpointBracket& machs, const EventAirCache* air = nullptr)
-      : env_(&env), altitude_(altitudes), mach_(machs), air_(air ? air : &own_air_) {}
-  FlightEvents(const FlightEvents&) = delete;  // air_ may point into itself
-  FlightEvents& operator=(const FlightEvents&) = delete;
+               const BreakpointBracket& machs, const EventAirCache& air)
+      : env_(&env), altitude_(altitudes), mach_(machs), air_(&air) {}
   int count() const { return 6; }
   EventKind kind(int i) const { return static_cast<EventKind>(i); }
   int direction(int i) const {
@@ -42,7 +40,6 @@ class FlightEvents {
   const EventAir& air(double t, const dynamics::State& x) const { return air_->at(*env_, t, x); }
   const dynamics::Environment* env_;
   BreakpointBracket altitude_, mach_;
-  EventAirCache own_air_;
   const EventAirCache* air_;
 };
 

@@ -133,7 +133,7 @@ RunResult fly(const Simulation& sim, bool record_history, double t0) {
   out.events.reserve(8);
   const bool kinks = sim.integrator.restart_at_kinks;
   FlightEvents events(*sim.environment, kinks ? sim.altitude_breakpoints : BreakpointBracket(),
-                      kinks ? sim.mach_breakpoints : BreakpointBracket(), &sim.system.event_air_cache());
+                      kinks ? sim.mach_breakpoints : BreakpointBracket(), sim.system.event_air_cache());
   Recorder rec(events, t0, sim.sample_interval, record_history, out);
   if (record_history) {
     // A start, not the bound: t_end is a debris flight's 4 x max_time, hours of samples that a

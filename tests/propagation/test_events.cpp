@@ -189,6 +189,14 @@ struct Lag {
     return c * (std::cos(t) + std::sin(t) / k) + (1.0 - c) * std::exp(-k * t);
   }
 };
+/// The campaign's vehicle tolerances, where the lag's stability bounds the step.
+Settings lag_settings() {
+  Settings s;
+  s.rel_tol = 1e-7;
+  s.abs_tol = 1e-4;
+  s.max_step = 5.0;
+  return s;
+}
 }  // namespace
 
 TEST_CASE("dopri5 where stability bounds the step: few rejected steps, and the closed form") {
@@ -196,10 +204,7 @@ TEST_CASE("dopri5 where stability bounds the step: few rejected steps, and the c
   // bound and had a third of the steps rejected (8.4 RHS a step on the Delta II sweep); the PI
   // controller holds it below (6 RHS an accepted step, FSAL, when none is rejected).
   const Lag lag;
-  Settings s;
-  s.rel_tol = 1e-7;
-  s.abs_tol = 1e-4;
-  s.max_step = 5.0;
+  const Settings s = lag_settings();
   Levels none;
   NullObserver obs;
   const auto out = propagate(lag, none, obs, State2(1.0, 0.0), 0.0, 200.0, s);
@@ -295,13 +300,6 @@ struct Steps {
   }
   void on_event(int, double, const State2&) {}
 };
-Settings lag_settings() {
-  Settings s;
-  s.rel_tol = 1e-7;
-  s.abs_tol = 1e-4;
-  s.max_step = 5.0;
-  return s;
-}
 }  // namespace
 
 TEST_CASE("the steps before a scheduled time are evened out to end on it, without a sliver") {
