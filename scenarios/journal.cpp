@@ -5,6 +5,7 @@
 #include <boost/crc.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include <utility>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace fp::scenarios {
 namespace {
@@ -27,9 +29,10 @@ std::string clean(std::string s) {
 constexpr const char* kHeaderTag = "FPJ2";  // the format with a CRC-32C per record
 
 void put(std::ostringstream& o, double v) {
+  // The bytes of printf's "%.17g" (to_chars is specified as printf with that precision), faster.
   char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  o << '\t' << b;
+  const auto [end, ec] = std::to_chars(b, b + sizeof b, v, std::chars_format::general, 17);
+  o << '\t' << std::string_view(b, ec == std::errc() ? static_cast<std::size_t>(end - b) : 0);
 }
 
 /// The record without its check: everything up to and including "E".

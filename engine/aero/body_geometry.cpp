@@ -1,9 +1,11 @@
 #include "aero/body_geometry.hpp"
 
 #include <cmath>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace fp::aero {
 namespace {
@@ -47,6 +49,28 @@ NoseIntegrals integrate_nose(NoseShape shape, double length, double radius) {
     r0 = r1;
   }
   return out;
+}
+
+/// integrate_nose, computed once per nose: a campaign's dispersed runs rebuild every body's
+/// geometry from its configuration (their noses do not change), and the 4096 segments of each
+/// would otherwise cost more than a run's aerodynamics. Bit-identical to integrating anew.
+NoseIntegrals nose_integrals(NoseShape shape, double length, double radius) {
+  struct Entry {
+    NoseShape shape;
+    double length, radius;
+    NoseIntegrals value;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> known;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const Entry& e : known)
+      if (e.shape == shape && e.length == length && e.radius == radius) return e.value;
+  }
+  const NoseIntegrals value = integrate_nose(shape, length, radius);
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (known.size() < 256) known.push_back({shape, length, radius, value});  // a bound for dispersed noses
+  return value;
 }
 
 }  // namespace
@@ -93,7 +117,7 @@ BodyGeometry::BodyGeometry(const BodyShape& s)
   nose_wave_factor_ = std::pow(std::atan(0.5 / (s.nose_length / reference_diameter_)), 1.69);
 
   const double r_nose = 0.5 * s.nose_diameter;
-  const NoseIntegrals nose = integrate_nose(s.nose_shape, s.nose_length, r_nose);
+  const NoseIntegrals nose = nose_integrals(s.nose_shape, s.nose_length, r_nose);
   body_wetted_area_ = nose.wetted;
   planform_area_ = nose.planform;
   double planform_moment = nose.planform_moment;  // about this body's nose tip

@@ -1,5 +1,6 @@
 #include "aero/normal_force.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -42,10 +43,21 @@ BodyAerodynamics::BodyAerodynamics(const BodyGeometry& geometry, double crossflo
 
 Incidence incidence(double total_alpha) noexcept {
   Incidence i;
-  i.angle = std::fmin(std::fmax(total_alpha, 0.0), std::numbers::pi);
-  i.sin = std::sin(i.angle);
-  i.cos = std::cos(i.angle);
-  i.cos_half = std::cos(0.5 * i.angle);
+  const double angle = std::fmin(std::fmax(total_alpha, 0.0), std::numbers::pi);
+  i.sin = std::sin(angle);
+  i.cos = std::cos(angle);
+  i.cos_half = std::cos(0.5 * angle);
+  return i;
+}
+
+Incidence incidence(const Eigen::Vector3d& air_velocity_b, double airspeed) noexcept {
+  Incidence i;
+  if (!(airspeed > 0.0)) return i;
+  const Eigen::Vector3d& v = air_velocity_b;
+  i.cos = std::clamp(v.x() / airspeed, -1.0, 1.0);
+  i.sin = std::fmin(std::sqrt(v.y() * v.y() + v.z() * v.z()) / airspeed, 1.0);
+  // (1 + cos)^2 + sin^2 = 4 cos^2(alpha_t / 2).
+  i.cos_half = 0.5 * std::sqrt((1.0 + i.cos) * (1.0 + i.cos) + i.sin * i.sin);
   return i;
 }
 
@@ -59,7 +71,7 @@ AeroCoefficients aero_coefficients(const BodyAerodynamics& body, const Incidence
                                    double mach, double dynamic_pressure, bool powered,
                                    const CpOption& cp, double cm_station) noexcept {
   const BodyGeometry& g = body.geometry();
-  const double a = incidence.angle, sa = incidence.sin, ca = incidence.cos;
+  const double sa = incidence.sin, ca = incidence.cos;
 
   AeroCoefficients c;
   // Jorgensen Eq. 1: potential and viscous-crossflow normal force.
@@ -69,7 +81,7 @@ AeroCoefficients aero_coefficients(const BodyAerodynamics& body, const Incidence
   c.normal = c.normal_potential + c.normal_viscous;
 
   // Axial force: C_D0 cos^2(alpha), nose-first or tail-first zero-lift drag.
-  c.tail_first = a > 0.5 * std::numbers::pi;
+  c.tail_first = ca < 0.0;  // alpha_t > 90 deg
   c.zero_lift = c.tail_first ? tail_first_drag(g, mach, dynamic_pressure)
                              : zero_lift_drag(g, mach, dynamic_pressure, powered);
   c.axial = (c.tail_first ? -1.0 : 1.0) * c.zero_lift.total() * ca * ca;

@@ -28,6 +28,8 @@
 /// Sign conventions (B frame, X to the nose): C_A > 0 pushes towards -X; C_N > 0 pushes
 /// against the lateral component of the body's air-relative velocity (see aero_wrench).
 
+#include <Eigen/Core>
+
 #include "aero/barrowman.hpp"
 #include "aero/body_geometry.hpp"
 #include "aero/zero_lift_drag.hpp"
@@ -80,14 +82,18 @@ struct AeroCoefficients {
   ZeroLiftDrag zero_lift;   ///< the zero-lift drag that scales C_A
 };
 
-/// The total angle of attack clamped to [0, pi] with the sines and cosines the coefficients
-/// use: formed once per flight condition and shared by every body of a vehicle, which all see
-/// the same relative wind.
+/// The sine, cosine and half-angle cosine of the total angle of attack alpha_t in [0, pi] that
+/// the coefficients use: formed once per flight condition and shared by every body of a
+/// vehicle, which all see the same relative wind.
 struct Incidence {
-  double angle = 0.0;  ///< rad
   double sin = 0.0, cos = 1.0, cos_half = 1.0;
 };
+/// From the angle (rad, clamped to [0, pi]).
 Incidence incidence(double total_alpha) noexcept;
+/// From the air velocity in B and its norm (m/s), without a trigonometric call: cos = u / V,
+/// sin = sqrt(v^2 + w^2) / V, cos(alpha_t / 2) = |(1, 0, 0) + v_air / V| / 2, which keeps its
+/// precision tail-first. At rest: alpha_t = 0.
+Incidence incidence(const Eigen::Vector3d& air_velocity_b, double airspeed) noexcept;
 
 /// Coefficients at total angle of attack alpha_t [rad, clamped to [0, pi]], Mach number,
 /// dynamic pressure [Pa] and motor state.

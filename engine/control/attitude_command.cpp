@@ -51,10 +51,18 @@ Eigen::Vector3d limit_angle_to(const Eigen::Vector3d& d, const Eigen::Vector3d& 
 }
 
 Eigen::Matrix3d dcm_along(const Eigen::Vector3d& d) {
-  frames::EulerAngles e;  // yaw and pitch of the direction in V (NED)
-  e.yaw = std::atan2(d.y(), d.x());
-  e.pitch = std::asin(std::clamp(-d.z(), -1.0, 1.0));
-  return frames::dcm_from_euler(e);
+  // thesis Eq. 2-7 at bank 0 with the yaw and pitch of the direction in V (NED) taken from its
+  // components instead of angles: cos(yaw) = x / h, sin(yaw) = y / h (yaw 0 if vertical),
+  // sin(pitch) = -z, cos(pitch) = h, h = sqrt(x^2 + y^2) of the unit vector.
+  const Eigen::Vector3d u = d.normalized();
+  const double h = std::sqrt(u.x() * u.x() + u.y() * u.y());
+  const double cps = h > 0.0 ? u.x() / h : 1.0, sps = h > 0.0 ? u.y() / h : 0.0;
+  const double sth = -u.z(), cth = h;
+  Eigen::Matrix3d c;
+  c << cth * cps, cth * sps, -sth,  //
+      -sps, cps, 0.0,                //
+      sth * cps, sth * sps, cth;
+  return c;
 }
 
 Eigen::Vector3d attitude_error(const Eigen::Matrix3d& c_bv, const Eigen::Matrix3d& c_cv) {

@@ -40,7 +40,8 @@ Wrench aerodynamic_wrench(const BallisticBody& body, const FlightConditions& fc)
     const Eigen::Vector3d x_perp = Eigen::Vector3d::UnitX() - v_hat_b.x() * v_hat_b;
     const double n = x_perp.norm();
     if (n > 1e-12) {
-      const double cl = body.lift_slope * std::sin(fc.total_alpha) * std::cos(fc.total_alpha);
+      const double alpha = total_alpha(fc);
+      const double cl = body.lift_slope * std::sin(alpha) * std::cos(alpha);
       f_b += fc.dynamic_pressure * body.reference_area * cl * (x_perp / n);
     }
   }

@@ -13,6 +13,10 @@ double sideslip(const FlightConditions& fc) {
   return fc.airspeed > 0.0 ? std::asin(std::clamp(fc.v_air_b.y() / fc.airspeed, -1.0, 1.0)) : 0.0;
 }
 
+double total_alpha(const FlightConditions& fc) {
+  return fc.airspeed > 0.0 ? std::acos(std::clamp(fc.v_air_b.x() / fc.airspeed, -1.0, 1.0)) : 0.0;
+}
+
 FlightConditions flight_conditions(const Environment& env, double t, const Eigen::Vector3d& r_i,
                                    const Eigen::Vector3d& v_i, const frames::Quaternion& q_bv) {
   FlightConditions fc;
@@ -42,7 +46,6 @@ FlightConditions flight_conditions(const Environment& env, double t, const Eigen
   fc.airspeed = fc.v_air_b.norm();
   fc.mach = fc.airspeed / fc.speed_of_sound;
   fc.dynamic_pressure = 0.5 * fc.density * fc.airspeed * fc.airspeed;
-  if (fc.airspeed > 0.0) fc.total_alpha = std::acos(std::clamp(fc.v_air_b.x() / fc.airspeed, -1.0, 1.0));
   return fc;
 }
 

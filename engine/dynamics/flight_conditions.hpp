@@ -25,7 +25,6 @@ struct FlightConditions {
   double speed_of_sound = 1.0;   ///< m/s
   double mach = 0.0;
   double dynamic_pressure = 0.0;  ///< Pa
-  double total_alpha = 0.0;      ///< rad in [0, pi], angle between body X and the air velocity
 };
 
 /// Angle of attack atan2(w, u) and sideslip asin(v / V) of the air velocity in B (rad; 0 at
@@ -33,6 +32,10 @@ struct FlightConditions {
 /// does not pay for these two.
 double angle_of_attack(const FlightConditions& fc);
 double sideslip(const FlightConditions& fc);
+/// Total angle of attack acos(u / V) in [0, pi], the angle between body X and the air velocity
+/// (0 at rest): for events and outputs. The vehicle's aerodynamics take its sine and cosine from
+/// the air velocity itself (aero::incidence), so the right-hand side pays for no arc cosine.
+double total_alpha(const FlightConditions& fc);
 
 /// Conditions at time t for CM position and velocity in I and attitude q (B relative to V).
 FlightConditions flight_conditions(const Environment& env, double t, const Eigen::Vector3d& r_i,

@@ -2,6 +2,7 @@ add_library(fp_mass STATIC
   mass_properties.cpp
   axisymmetric.cpp
   propellant.cpp
+  moment_polynomial.cpp
   fin.cpp
   assembly.cpp
   strap_on.cpp)

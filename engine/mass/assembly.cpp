@@ -108,35 +108,48 @@ void Assembly::set_attached(std::size_t index, bool attached) {
 
 namespace {
 
-MassMoments placed_moments(const Component& c, const PlacementFrame& frame,
-                           std::span<const PropellantState> tanks) {
-  return place(std::visit(
-        [&](const auto& b) -> MassMoments {
-          using T = std::decay_t<decltype(b)>;
-          if constexpr (std::is_same_v<T, Assembly>) {
-            return b.moments(tanks);
-          } else if constexpr (requires { b.tank; }) {
-            const PropellantState& s = tanks[b.tank];
-            return fp::mass::moments(b.evaluate(s.mass), s);
-          } else {
-            return fp::mass::moments(b.properties());
-          }
-        },
-        c.body), frame);
+/// A load's polynomial in its parent's frame: the placement coefficient by coefficient (it is
+/// linear in the moments).
+MomentPolynomial placed(const MomentPolynomial& load, const PlacementFrame& frame) {
+  if (frame.identity) return load;
+  MomentPolynomial out;
+  out.tank = load.tank;
+  for (int k = 0; k < MomentPolynomial::kTerms; ++k) out.set_coefficient(k, place(load.coefficient(k), frame));
+  return out;
+}
+
+/// Adds a placed load to the list, into the entry of its tank if there is one.
+void add_load(std::vector<MomentPolynomial>& loads, const MomentPolynomial& load) {
+  for (MomentPolynomial& l : loads)
+    if (l.tank == load.tank) {
+      l += load;
+      return;
+    }
+  loads.push_back(load);
 }
 
 }  // namespace
 
 void Assembly::gather() {
   fixed_ = MassMoments{};
-  variable_.clear();
+  loads_.clear();
   for (std::size_t i = 0; i < components_.size(); ++i) {
     const Component& c = components_[i];
     if (!c.attached) continue;
-    if (tanks_of(c.body) > 0)
-      variable_.push_back(i);
-    else
-      fixed_ += placed_moments(c, frames_[i], {});
+    const PlacementFrame& frame = frames_[i];
+    std::visit(
+        [&](const auto& b) {
+          using T = std::decay_t<decltype(b)>;
+          if constexpr (std::is_same_v<T, Assembly>) {
+            fixed_ += place(b.fixed_, frame);
+            for (const MomentPolynomial& l : b.loads_) add_load(loads_, placed(l, frame));
+          } else if constexpr (requires { b.tank; }) {
+            add_load(loads_, placed(moment_polynomial(b), frame));
+          } else {
+            fixed_ += place(fp::mass::moments(b.properties()), frame);
+          }
+        },
+        c.body);
   }
 }
 
@@ -144,7 +157,7 @@ MassMoments Assembly::moments(std::span<const PropellantState> tanks) const {
   if (tanks.size() < tank_count_)
     throw std::out_of_range("fp::mass::Assembly: fewer propellant states than tanks");
   MassMoments total = fixed_;
-  for (std::size_t i : variable_) total += placed_moments(components_[i], frames_[i], tanks);
+  for (const MomentPolynomial& l : loads_) l.add_to(total, tanks[l.tank]);
   return total;
 }
 

@@ -9,8 +9,10 @@
 /// (MassMoments), transforms them by each placement, and converts once at the top into the
 /// properties about the instantaneous CM (mass_state). It allocates nothing and is const. The
 /// placed moments of the attached components without propellant do not change between
-/// attachments: they are summed once when the list or an attachment changes, so an evaluation
-/// visits only the propellant loads (two tanks of a Delta II instead of ~40 parts).
+/// attachments: they are summed once when the list or an attachment changes, sub-assemblies'
+/// inert parts included. The propellant loads are kept as their placed moments' polynomials in
+/// each tank's mass (moment_polynomial.hpp), so an evaluation is one cubic per tank (two of a
+/// Delta II core, one per burning strap-on) instead of forming and placing ~40 parts.
 #include <cstddef>
 #include <span>
 #include <string>
@@ -20,6 +22,7 @@
 #include "mass/axisymmetric.hpp"
 #include "mass/fin.hpp"
 #include "mass/mass_properties.hpp"
+#include "mass/moment_polynomial.hpp"
 #include "mass/propellant.hpp"
 
 namespace fp::mass {
@@ -90,12 +93,12 @@ class Assembly {
   MassState evaluate(std::span<const PropellantState> tanks) const;
 
  private:
-  void gather();  // fixed_ and variable_ from the components and their attachment
+  void gather();  // fixed_ and loads_ from the components and their attachment
   std::vector<Component> components_;
   std::vector<PlacementFrame> frames_;  // of each component's placement
   std::size_t tank_count_ = 0;
-  MassMoments fixed_;                  // about the origin: attached components without tanks
-  std::vector<std::size_t> variable_;  // attached components with a tank (or holding one)
+  MassMoments fixed_;                    // about the origin: every attached inert part
+  std::vector<MomentPolynomial> loads_;  // about the origin: the attached propellant, one per tank
 };
 
 /// What a component is: a primitive or a sub-assembly.

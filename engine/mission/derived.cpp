@@ -25,7 +25,7 @@ Derived derive(const Simulation& sim, double t, const dynamics::State& x) {
   d.dynamic_pressure = fc.dynamic_pressure;
   d.alpha = dynamics::angle_of_attack(fc);
   d.sideslip = dynamics::sideslip(fc);
-  d.total_alpha = fc.total_alpha;
+  d.total_alpha = dynamics::total_alpha(fc);
   d.airspeed = fc.airspeed;
   return d;
 }

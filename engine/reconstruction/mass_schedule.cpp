@@ -142,7 +142,7 @@ double zero_lift_drag_force(const MassSchedule& s, double t, double mach, double
 }
 
 Eigen::Vector3d aero_force_b(const MassSchedule& s, double t, const dynamics::FlightConditions& fc) {
-  const aero::Incidence incidence = aero::incidence(fc.total_alpha);  // the same for every body
+  const aero::Incidence incidence = aero::incidence(fc.v_air_b, fc.airspeed);  // the same for every body
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   for_attached_bodies(s, t, [&](const vehicle::AeroBody& body, bool powered) {
     force += vehicle::aero_body_wrench(body, s.cp, fc, incidence, Eigen::Vector3d::Zero(), powered, s.drag_scale).force_i;

@@ -201,8 +201,7 @@ StateReconstruction reconstruct_state(const StateSeries& track, const MassSchedu
       fc.airspeed = airspeed;
       fc.dynamic_pressure = q;
       fc.mach = mach;
-      fc.total_alpha = airspeed > 0.0 ? std::acos(std::clamp(fc.v_air_b.x() / airspeed, -1.0, 1.0)) : 0.0;
-      // The fields aero_body_wrench reads (the air velocity in B, its speed, q, Mach, alpha_t).
+      // The fields aero_body_wrench reads (the air velocity in B, its speed, q, Mach).
       f.aero_force = cgb * aero_force_b(vehicle, time, fc);
       drag = -f.aero_force.dot(u);
       // The error of f along the thrust, taken along the body axis (the thrust's direction but

@@ -7,7 +7,7 @@ namespace fp::vehicle {
 dynamics::Wrench aero_body_wrench(const AeroBody& body, const aero::CpOption& cp,
                                   const dynamics::FlightConditions& fc, const Eigen::Vector3d& cm,
                                   bool powered, double drag_scale) {
-  return aero_body_wrench(body, cp, fc, aero::incidence(fc.total_alpha), cm, powered, drag_scale);
+  return aero_body_wrench(body, cp, fc, aero::incidence(fc.v_air_b, fc.airspeed), cm, powered, drag_scale);
 }
 
 dynamics::Wrench aero_body_wrench(const AeroBody& body, const aero::CpOption& cp,

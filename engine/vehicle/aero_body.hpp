@@ -12,7 +12,7 @@ namespace fp::vehicle {
 dynamics::Wrench aero_body_wrench(const AeroBody& body, const aero::CpOption& cp,
                                   const dynamics::FlightConditions& fc, const Eigen::Vector3d& cm,
                                   bool powered, double drag_scale = 1.0);
-/// The same at the incidence aero::incidence(fc.total_alpha), formed once for all the bodies.
+/// The same at the incidence aero::incidence(fc.v_air_b, fc.airspeed), formed once for all the bodies.
 dynamics::Wrench aero_body_wrench(const AeroBody& body, const aero::CpOption& cp,
                                   const dynamics::FlightConditions& fc, const aero::Incidence& incidence,
                                   const Eigen::Vector3d& cm, bool powered, double drag_scale);

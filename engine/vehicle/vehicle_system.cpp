@@ -113,7 +113,7 @@ void VehicleSystem::evaluate(const VehicleState& x, double t, VehicleState& dxdt
 
   // Aerodynamics of every attached body (drag, normal force, moment about the CM).
   Eigen::Vector3d aero_b = Eigen::Vector3d::Zero();
-  const aero::Incidence incidence = aero::incidence(fc.total_alpha);  // the same for every body
+  const aero::Incidence incidence = aero::incidence(fc.v_air_b, fc.airspeed);  // the same for every body
   for (std::size_t e = 0; e < model.elements.size(); ++e) {
     const int b = model.elements[e].aero_body;
     if (b < 0 || !mode.attached[e]) continue;

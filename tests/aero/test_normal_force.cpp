@@ -139,3 +139,33 @@ TEST_CASE("CP station is continuous into alpha = pi", "[aero][normal]") {
   CHECK(at(core, kPi).cp_station == Approx(at(core, kPi - 1e-3).cp_station).epsilon(1e-6));
   CHECK(at(core, kPi).cp_station > core.geometry().planform_centroid_station());
 }
+
+TEST_CASE("The incidence from the air velocity equals the incidence from the angle, tail-first included", "[aero][normal]") {
+  // An air velocity at alpha_t in the plane at roll angle phi about body X: the vector form
+  // (no trigonometric call) against the angle form's sin, cos and cos(alpha/2).
+  const BodyAerodynamics core(BodyGeometry(test::delta_core_shape()));
+  for (double alpha : {0.0, 1e-9, 0.01, 0.3, 1.2, kPi / 2, 2.0, 3.0, kPi - 1e-6, kPi - 1e-9, kPi})
+    for (double phi : {0.0, 0.7, 2.5, -1.9}) {
+      const double speed = 345.6;
+      const Eigen::Vector3d v = speed * Eigen::Vector3d(std::cos(alpha), std::sin(alpha) * std::cos(phi),
+                                                        std::sin(alpha) * std::sin(phi));
+      const Incidence a = incidence(alpha), b = incidence(v, v.norm());
+      INFO("alpha " << alpha << " phi " << phi);
+      CHECK(std::abs(b.sin - a.sin) < 1e-15);
+      CHECK(std::abs(b.cos - a.cos) < 1e-15);
+      CHECK(std::abs(b.cos_half - a.cos_half) < 1e-15);
+      // Tail-first alike (the zero-lift drag switches there).
+      if (std::abs(alpha - kPi / 2) > 1e-12) {
+        const AeroCoefficients ca = aero_coefficients(core, a, 0.8, 3e4, false, kBarrowman, 15.0);
+        const AeroCoefficients cb = aero_coefficients(core, b, 0.8, 3e4, false, kBarrowman, 15.0);
+        CHECK(ca.tail_first == cb.tail_first);
+        CHECK(cb.normal == Approx(ca.normal).epsilon(1e-13).margin(1e-15));
+        CHECK(cb.axial == Approx(ca.axial).epsilon(1e-13).margin(1e-15));
+      }
+    }
+  // At rest: alpha_t = 0.
+  const Incidence rest = incidence(Eigen::Vector3d::Zero(), 0.0);
+  CHECK(rest.sin == 0.0);
+  CHECK(rest.cos == 1.0);
+  CHECK(rest.cos_half == 1.0);
+}

@@ -130,3 +130,21 @@ TEST_CASE("the load-relief limit turns a command onto the cone about the relativ
   // Opposite directions still end on the cone.
   CHECK(std::acos(control::limit_angle_to(-u, u, cone).dot(u)) == Approx(cone));
 }
+
+TEST_CASE("a command along a direction is thesis Eq. 2-7 at that direction's yaw and pitch, bank 0") {
+  // The second formulation: the angles of the direction, then the Euler-angle DCM.
+  for (const Eigen::Vector3d& d : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0.3, -0.5, -0.8), Eigen::Vector3d(-0.2, 0.1, 0.9),
+                                  Eigen::Vector3d(-1, -1e-9, 0), Eigen::Vector3d(1e-7, 2e-7, -1)}) {
+    const Eigen::Vector3d u = d.normalized();
+    frames::EulerAngles e;
+    e.yaw = std::atan2(u.y(), u.x());
+    e.pitch = std::atan2(-u.z(), std::hypot(u.x(), u.y()));  // asin(-z) loses ~1e-8 near vertical
+    const Eigen::Matrix3d c = control::dcm_along(d);
+    INFO(d.transpose());
+    CHECK((c - frames::dcm_from_euler(e)).cwiseAbs().maxCoeff() < 2e-15);  // a few ulps of the angle path
+    CHECK((c.row(0).transpose() - u).norm() < 1e-15);  // body X along d
+    CHECK((c * c.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-15);
+  }
+  // Straight up or down: yaw 0.
+  CHECK((control::dcm_along(Eigen::Vector3d(0, 0, -2)) - frames::dcm_from_euler({0.0, std::numbers::pi / 2, 0.0})).norm() < 1e-15);
+}

@@ -60,7 +60,6 @@ TEST_CASE("lift is normal to the air velocity, towards the nose side; CP offset 
   fc.v_air_b = 100.0 * Eigen::Vector3d(std::cos(a), 0.0, std::sin(a));
   fc.airspeed = 100.0;
   fc.dynamic_pressure = 0.5 * 1.2 * 1e4;
-  fc.total_alpha = a;
   const dynamics::Wrench w = dynamics::aerodynamic_wrench(b, fc);
   const Eigen::Vector3d v_hat = fc.v_air_b / 100.0;
   const double drag = -w.force_i.dot(v_hat);

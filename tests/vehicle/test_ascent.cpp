@@ -23,7 +23,7 @@ TEST_CASE("the Delta II ascent reaches orbit with bounded alpha; MECO in the pub
   CHECK(o.inclination * 180 / 3.14159265358979 == Approx(28.5).margin(1.0));
   double max_alpha = 0.0;
   for (const auto& s : r.history)
-    if (s.diagnostics.fc.dynamic_pressure > 5e3) max_alpha = std::max(max_alpha, s.diagnostics.fc.total_alpha);
+    if (s.diagnostics.fc.dynamic_pressure > 5e3) max_alpha = std::max(max_alpha, dynamics::total_alpha(s.diagnostics.fc));
   CHECK(max_alpha * 180 / 3.14159265358979 < 3.0);
   double meco = 0.0;
   for (const auto& e : r.timeline)

@@ -177,7 +177,7 @@ TEST_CASE("breakup ends the vehicle's flight at t_f, or when q alpha exceeds the
   const auto& last = r2.timeline.back();
   CHECK(last.name == "breakup q-alpha");
   const dynamics::FlightConditions fc = dynamics::flight_conditions(*l.env, last.t, last.x);
-  CHECK(fc.dynamic_pressure * fc.total_alpha == Approx(h.q_alpha_limit).epsilon(1e-4));
+  CHECK(fc.dynamic_pressure * dynamics::total_alpha(fc) == Approx(h.q_alpha_limit).epsilon(1e-4));
 }
 
 namespace {

@@ -66,7 +66,7 @@ TEST_CASE("the structure fails when q alpha reaches its limit, whatever the fail
   const auto& last = r.timeline.back();
   CHECK(last.name == "breakup q-alpha");
   const dynamics::FlightConditions fc = dynamics::flight_conditions(*l.env, last.t, vehicle::rigid_part(last.x));
-  CHECK(fc.dynamic_pressure * fc.total_alpha == Approx(limit).epsilon(1e-4));
+  CHECK(fc.dynamic_pressure * dynamics::total_alpha(fc) == Approx(limit).epsilon(1e-4));
   // The nominal never reaches it.
   const auto nominal = test::fly(launch({}, vehicle::kNever, limit), 120.0, 0.5, false);
   CHECK_FALSE(nominal.broken_up);

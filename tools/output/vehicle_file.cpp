@@ -39,7 +39,7 @@ void write_vehicle_flight(H5::Group& f, const dynamics::Environment& env, const 
       mach.push_back(d.fc.mach);
       q.push_back(d.fc.dynamic_pressure);
       alpha.push_back(dynamics::angle_of_attack(d.fc) * kDeg);
-      talpha.push_back(d.fc.total_alpha * kDeg);
+      talpha.push_back(dynamics::total_alpha(d.fc) * kDeg);
       const Eigen::Vector3d v_ned =
           d.fc.geodetic.ned_from_ecef() * d.fc.v_g;
       speed.push_back(v_ned.norm());
