@@ -47,11 +47,13 @@ class Ellipsoid {
 
   /// Through GeographicLib::Geocentric::Reverse (the reference conversion).
   Geodetic to_geodetic(const Eigen::Vector3d& ecef) const;
-  /// The same point in closed form without trigonometric calls (Vermeille 2011, in Karney's
-  /// arrangement that avoids cancellation), for the right-hand side: within 1e-8 m + 1e-15 |r|
-  /// in height (rounding: 4e-8 m at GEO) and 1e-15 rad in latitude of to_geodetic from 100 km
-  /// off the centre to beyond the Moon (tests/earth/test_geodetic_point.cpp); nearer the
-  /// centre it defers to to_geodetic.
+  /// The same point without trigonometric calls, for the right-hand side: from 3 000 km off the
+  /// centre outwards (every flight) Fukushima's Halley step (2006) and one Newton step after it,
+  /// from 100 to 3 000 km (inside the Earth, where one Halley step is not enough) Vermeille's
+  /// closed form (2011, in Karney's arrangement that avoids cancellation), nearer the centre
+  /// to_geodetic. Within 1e-8 m + 1e-15 |r| in height (rounding: 4e-8 m at GEO) and 1e-15 rad in
+  /// latitude of to_geodetic from 100 km off the centre to beyond the Moon
+  /// (tests/earth/test_geodetic_point.cpp).
   GeodeticPoint locate(const Eigen::Vector3d& ecef) const;
   Eigen::Vector3d to_ecef(const Geodetic& g) const;
   /// C_NG: rows are north, east, down unit vectors in ECEF at (lat, lon).
@@ -60,6 +62,8 @@ class Ellipsoid {
  private:
   double a_, f_;
   double e2_, e2m_, e4_;  // e^2, 1 - e^2, e^4
+  double ec_;             // sqrt(1 - e^2) = b / a
+  GeodeticPoint closed_form(const Eigen::Vector3d& ecef, double rho2, double rho, GeodeticPoint g) const;
   std::shared_ptr<const void> geocentric_;  // GeographicLib::Geocentric, kept out of this header
 };
 

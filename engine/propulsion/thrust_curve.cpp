@@ -50,6 +50,22 @@ double ThrustCurve::burning_slope(double tau) const {
   return burning(tau) > 0.0 ? last_slope() : 0.0;
 }
 
+ThrustCurve::Sample ThrustCurve::burning_sample(double tau) const {
+  Sample s;
+  if (time_.empty() || tau < time_.front()) return s;
+  if (tau >= time_.back()) {
+    s.thrust = tau == time_.back() ? thrust_.back() : burning(tau);
+    s.slope = s.thrust > 0.0 ? last_slope() : 0.0;
+    return s;
+  }
+  const auto it = std::upper_bound(time_.begin(), time_.end(), tau);
+  const std::size_t i = static_cast<std::size_t>(it - time_.begin());
+  const double f = (tau - time_[i - 1]) / (time_[i] - time_[i - 1]);
+  s.thrust = thrust_[i - 1] + f * (thrust_[i] - thrust_[i - 1]);
+  s.slope = (thrust_[i] - thrust_[i - 1]) / (time_[i] - time_[i - 1]);
+  return s;
+}
+
 double ThrustCurve::last_slope() const {
   const std::size_t n = time_.size();
   return (thrust_[n - 1] - thrust_[n - 2]) / (time_[n - 1] - time_[n - 2]);

@@ -24,6 +24,12 @@ class ThrustCurve {
   double burning(double tau) const;
   /// d(burning)/d(tau) (N/s).
   double burning_slope(double tau) const;
+  /// burning(tau) and burning_slope(tau) from one search of the table, bit for bit.
+  struct Sample {
+    double thrust = 0.0;  ///< N
+    double slope = 0.0;   ///< N/s
+  };
+  Sample burning_sample(double tau) const;
   /// d(thrust)/d(tau) (N/s) on the piece containing tau; 0 outside the curve.
   double slope(double tau) const;
   /// Integral of the vacuum thrust from 0 to tau (N s), exact for the piecewise-linear curve.

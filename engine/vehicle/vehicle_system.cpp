@@ -13,18 +13,29 @@ namespace fp::vehicle {
 
 std::array<mass::PropellantState, kMaxTanks> propellant_states(const VehicleModel& model,
                                                                const VehicleMode& mode,
-                                                               const VehicleState& x, double t) {
+                                                               const VehicleState& x, double t,
+                                                               std::array<double, kMaxTanks>& curve_thrust) {
   std::array<mass::PropellantState, kMaxTanks> tanks{};
+  curve_thrust.fill(0.0);
   for (std::size_t k = 0; k < static_cast<std::size_t>(kMaxTanks); ++k) tanks[k].mass = x[kPropellant + k];
   for (std::size_t k = 0; k < model.motors.size(); ++k) {
     const Motor& m = model.motors[k];
     if (!mode.burning[k]) continue;
     const double tau = t - mode.ignited_at[k];
     const double f = mode.throttle[k] / (m.spec.isp_vacuum * propulsion::kG0);
-    tanks[m.tank].rate -= m.spec.vacuum_thrust.burning(tau) * f;
-    tanks[m.tank].rate_rate -= m.spec.vacuum_thrust.burning_slope(tau) * f;
+    const propulsion::ThrustCurve::Sample s = m.spec.vacuum_thrust.burning_sample(tau);
+    curve_thrust[k] = s.thrust;
+    tanks[m.tank].rate -= s.thrust * f;
+    tanks[m.tank].rate_rate -= s.slope * f;
   }
   return tanks;
+}
+
+std::array<mass::PropellantState, kMaxTanks> propellant_states(const VehicleModel& model,
+                                                               const VehicleMode& mode,
+                                                               const VehicleState& x, double t) {
+  std::array<double, kMaxTanks> unused;
+  return propellant_states(model, mode, x, t, unused);
 }
 
 mass::MassState stack_mass(const VehicleModel& model, const VehicleMode& mode, const VehicleState& x, double t) {
@@ -70,7 +81,8 @@ void VehicleSystem::evaluate(const VehicleState& x, double t, VehicleState& dxdt
                              VehicleDiagnostics* diag) const {
   const VehicleModel& model = *model_;
   const VehicleMode& mode = *mode_;
-  const auto tanks = propellant_states(model, mode, x, t);  // their rates are the state's derivatives too
+  std::array<double, kMaxTanks> curve_thrust;
+  const auto tanks = propellant_states(model, mode, x, t, curve_thrust);  // their rates are the state's derivatives too
   const mass::MassState ms =
       mode.stack.evaluate(std::span<const mass::PropellantState>(tanks.data(), mode.stack.tank_count()));
   const dynamics::FlightConditions fc = dynamics::flight_conditions(*env_, t, x);
@@ -89,7 +101,7 @@ void VehicleSystem::evaluate(const VehicleState& x, double t, VehicleState& dxdt
     // sign of the stage's propellant, was a jump no step could straddle, which the error control
     // met by halving the step towards it (below min_step at rel 1e-11).
     if (!mode.burning[k]) continue;
-    const double vac = m.spec.vacuum_thrust.burning(t - mode.ignited_at[k]) * mode.throttle[k];
+    const double vac = curve_thrust[k] * mode.throttle[k];
     if (vac <= 0.0) continue;
     const double thrust = propulsion::thrust_magnitude(vac, fc.pressure, m.spec.exit_area);
     const Eigen::Vector3d dir =

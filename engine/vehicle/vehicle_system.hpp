@@ -55,6 +55,12 @@ class VehicleSystem {
 std::array<mass::PropellantState, kMaxTanks> propellant_states(const VehicleModel& model,
                                                                const VehicleMode& mode,
                                                                const VehicleState& x, double t);
+/// The same, and the vacuum thrust of each motor's curve at t (ThrustCurve::burning; 0 for a
+/// motor not burning), which the thrust then uses without searching the curve again.
+std::array<mass::PropellantState, kMaxTanks> propellant_states(const VehicleModel& model,
+                                                               const VehicleMode& mode,
+                                                               const VehicleState& x, double t,
+                                                               std::array<double, kMaxTanks>& curve_thrust);
 
 /// Mass properties of the attached stack for state x at time t (its tanks' propellant states).
 mass::MassState stack_mass(const VehicleModel& model, const VehicleMode& mode, const VehicleState& x, double t);

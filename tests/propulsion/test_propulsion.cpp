@@ -62,3 +62,17 @@ TEST_CASE("a burning motor's thrust runs on along the curve's last piece past it
   CHECK(flat.burning(60.0 + 1e-9) == 5000.0);  // continuous across the end: no jump to straddle
   CHECK(flat.burning_slope(61.0) == 0.0);
 }
+
+TEST_CASE("a burning motor's thrust and slope from one search are burning() and burning_slope(), bit for bit") {
+  const ThrustCurve c({0.5, 2.0, 3.0, 7.5}, {1000.0, 1800.0, 1750.0, 200.0});
+  // Before, on and between the knots, past the end along the last piece and past its zero.
+  for (double tau : {-1.0, 0.0, 0.5, 0.7, 2.0, 2.0000001, 2.9999999, 3.0, 5.1, 7.5, 7.6, 8.0, 8.3, 9.0, 100.0}) {
+    const ThrustCurve::Sample s = c.burning_sample(tau);
+    INFO("tau " << tau);
+    CHECK(s.thrust == c.burning(tau));
+    CHECK(s.slope == c.burning_slope(tau));
+  }
+  const ThrustCurve empty;
+  CHECK(empty.burning_sample(1.0).thrust == 0.0);
+  CHECK(empty.burning_sample(1.0).slope == 0.0);
+}
