@@ -4,9 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "config/config_error.hpp"
 #include "config/mission_config.hpp"
+#include "config/yaml_reader.hpp"
 
 using namespace fp;
 using Catch::Contains;
@@ -155,4 +158,24 @@ TEST_CASE("command-line overrides are applied and validated") {
   CHECK(error_of(kGood, {"body.massive=3"}).key_path() == "body.massive");
   CHECK(error_of(kGood, {"nonsense"}).where().file == "--set");
   CHECK(error_of(kGood, {"body.mass.x=1"}).where().file == "--set");
+}
+
+TEST_CASE("a config number is yaml-cpp's conversion of the scalar, bit for bit, and refused where it refuses") {
+  // The reader's fast path (from_chars) against yaml-cpp's own conversion: every spelling of
+  // the core schema's float, and what yaml-cpp turns down stays turned down.
+  const std::vector<std::string> good{"0", "5", "-5", "+5", "0.1", "-0.1", "+0.1", ".5", "-.5", "5.", "1e5", "1E-5",
+                                      "1.0e+05", "-2.5e-3", "123456789.123456789", "3.14159265358979323846",
+                                      "2.2250738585072014e-308", "8.98846567431158e307", "0.30000000000000004"};
+  for (const std::string& text : good) {
+    const YAML::Node doc = YAML::Load("a: " + text);
+    config::MapReader r(doc, "", "numbers.yaml");
+    INFO(text);
+    CHECK(r.number("a") == doc["a"].as<double>());
+  }
+  for (const char* text : {"+-5", "-+5", "1e", "0x10", "5_000", "1e400", "inf", "nan", ".inf", "abc", "."}) {
+    const YAML::Node doc = YAML::Load(std::string("a: '") + text + "'");
+    config::MapReader r(doc, "", "numbers.yaml");
+    INFO(text);
+    CHECK_THROWS_AS(r.number("a"), config::ConfigError);
+  }
 }

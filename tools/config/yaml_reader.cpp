@@ -1,6 +1,9 @@
 #include "config/yaml_reader.hpp"
 
+#include <cctype>
+#include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace fp::config {
@@ -43,13 +46,37 @@ MapReader MapReader::reader(YAML::Node node, const std::string& path) const {
   return MapReader(std::move(node), path, file_, overridden_);
 }
 
+namespace {
+
+/// The scalar's number: a plain decimal (the YAML 1.2 core schema's float, [-+]?(.d+|d+(.d*)?)
+/// ([eE][-+]?d+)?) by from_chars, correctly rounded as yaml-cpp's stream conversion is, so the
+/// same double; anything else (.inf, .nan, an error) through yaml-cpp. A dispersed run reads its
+/// mission anew, and the stream conversion was a fifth of that.
+double fast_number(const YAML::Node& n) {
+  const std::string& text = n.Scalar();
+  const char* first = text.data();
+  const char* last = first + text.size();
+  const bool plus = first != last && *first == '+';
+  if (plus) ++first;
+  const char* digits = !plus && first != last && *first == '-' ? first + 1 : first;
+  if (digits != last && (std::isdigit(static_cast<unsigned char>(*digits)) || *digits == '.')) {
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(first, last, v, std::chars_format::general);
+    // (A subnormal goes to yaml-cpp too: its stream conversion may refuse one.)
+    if (ec == std::errc() && end == last && (v == 0.0 || std::abs(v) >= std::numeric_limits<double>::min())) return v;
+  }
+  return n.as<double>();
+}
+
+}  // namespace
+
 double MapReader::number_at(const YAML::Node& n, const std::string& path, Range r) const {
   if (!n.IsScalar())
     throw ConfigError(where(n, path), path, "expected " + r.describe() + ", got a " +
                                                    (n.IsMap() ? "map" : n.IsSequence() ? "list" : "null"));
   double v;
   try {
-    v = n.as<double>();
+    v = fast_number(n);
   } catch (const YAML::Exception&) {
     throw ConfigError(where(n, path), path,
                       "expected " + r.describe() + ", got '" + n.Scalar() + "'");
