@@ -39,7 +39,10 @@ FlightConditions flight_conditions(const Environment& env, double t, const Eigen
   const atmosphere::Wind wind = env.wind.sample(fc.geodetic.altitude);
   Eigen::Vector3d v_air_g = fc.v_g;
   if (wind.east != 0.0 || wind.north != 0.0) {
-    v_air_g -= fc.geodetic.ned_from_ecef().transpose() * Eigen::Vector3d(wind.north, wind.east, 0.0);
+    // north n + east e, the first two rows of ned_from_ecef (the product with its third left out).
+    const earth::GeodeticPoint& g = fc.geodetic;
+    v_air_g -= wind.north * Eigen::Vector3d(-g.sin_lat * g.cos_lon, -g.sin_lat * g.sin_lon, g.cos_lat) +
+               wind.east * Eigen::Vector3d(-g.sin_lon, g.cos_lon, 0.0);
   }
   fc.v_air_i = fc.c_gi.transpose() * v_air_g;
   fc.v_air_b = fc.c_bi * fc.v_air_i;

@@ -27,7 +27,13 @@ EarthRotation::EarthRotation(const Eigen::Matrix3d& c_gi0, double rate)
 
 Eigen::Matrix3d EarthRotation::c_gi(double t) const {
   if (rate_ == 0.0) return c_gi0_;
-  return r3(rate_ * t) * c_gi0_;
+  // r3(rate t) c_gi0 without the products with r3's zeros and one (the same numbers).
+  const double c = std::cos(rate_ * t), s = std::sin(rate_ * t);
+  Eigen::Matrix3d m;
+  m.row(0) = c * c_gi0_.row(0) + s * c_gi0_.row(1);
+  m.row(1) = c * c_gi0_.row(1) - s * c_gi0_.row(0);
+  m.row(2) = c_gi0_.row(2);
+  return m;
 }
 
 Eigen::Vector3d EarthRotation::velocity_to_i(const Eigen::Vector3d& r_g,

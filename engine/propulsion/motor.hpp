@@ -1,6 +1,8 @@
 #pragma once
 /// A thrusting element (strap-on, stage engine): thrust curve, Isp, nozzle exit area, nozzle
 /// position and axis, optional gimbal. Pure kernels for its thrust, mass flow and moment.
+#include <cmath>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string>
@@ -29,9 +31,11 @@ struct MotorSpec {
 };
 
 /// Thrust direction in B for gimbal angles (pitch about B's Y, yaw about B's Z), rad.
+/// R_z(yaw) R_y(pitch) axis, the two plane rotations written out (no rotation matrices formed).
 inline Eigen::Vector3d gimballed_axis(const Eigen::Vector3d& axis, double pitch, double yaw) {
-  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-         (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) * axis);
+  const double cp = std::cos(pitch), sp = std::sin(pitch), cy = std::cos(yaw), sy = std::sin(yaw);
+  const double x = cp * axis.x() + sp * axis.z(), z = cp * axis.z() - sp * axis.x();
+  return {cy * x - sy * axis.y(), sy * x + cy * axis.y(), z};
 }
 
 /// Thrust magnitude (N) with ambient pressure p_a (Pa): T = T_vac - p_a A_e, never < 0

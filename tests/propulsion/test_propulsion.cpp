@@ -76,3 +76,13 @@ TEST_CASE("a burning motor's thrust and slope from one search are burning() and 
   CHECK(empty.burning_sample(1.0).thrust == 0.0);
   CHECK(empty.burning_sample(1.0).slope == 0.0);
 }
+
+TEST_CASE("the gimballed axis is the nozzle axis turned by pitch about Y, then by yaw about Z") {
+  // The second formulation: Eigen's angle-axis rotations composed.
+  for (const Eigen::Vector3d& a : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0.99, 0.1, -0.05).normalized()})
+    for (double p : {0.0, 0.03, -0.1})
+      for (double y : {0.0, 0.07, -0.02}) {
+        const Eigen::Vector3d want = Eigen::AngleAxisd(y, Eigen::Vector3d::UnitZ()) * (Eigen::AngleAxisd(p, Eigen::Vector3d::UnitY()) * a);
+        CHECK((gimballed_axis(a, p, y) - want).norm() < 1e-15);
+      }
+}
