@@ -83,6 +83,19 @@ campaign:
     sample_interval: 1.0
     nominal: true
     histories: {first: 10}
+  # The FTS command link along every run: the stations, antennas and command uplinks of
+  # link-delta2.yaml (its figures illustrative), the best command link's margin sampled every
+  # 0.5 s. In the loop, a destruct takes effect only if the vehicle receives the command
+  # (margin >= closes_at_db above its receiver's threshold) when it is due; the range sends it
+  # again every retry_step for retry_window seconds (ILLUSTRATIVE: the range's procedure), and a
+  # vehicle that never receives it flies on unterminated.
+  link:
+    config: link-delta2.yaml
+    sample_interval: 0.5
+    in_the_loop: true
+    closes_at_db: 0
+    retry_window: 10
+    retry_step: 0.5
   # The probability model (14 CFR 450.131(d)-(f)), separate from the sampling below. Pf from the
   # Delta II record by 14 CFR 417 App. C A417.25(b)(5): 2 failures in 155 flights -> the midpoint
   # of the two-sided 60 % binomial interval [0.00532, 0.0274] = 0.0164 per flight. Phases are the

@@ -26,7 +26,7 @@ std::string clean(std::string s) {
   return s.empty() ? "-" : s;
 }
 
-constexpr const char* kHeaderTag = "FPJ3";  // the format with a CRC-32C per record and the FTS rule
+constexpr const char* kHeaderTag = "FPJ4";  // the format with a CRC-32C per record, the FTS rule and the command link
 
 void put(std::ostringstream& o, double v) {
   // The bytes of printf's "%.17g" (to_chars is specified as printf with that precision), faster.
@@ -49,6 +49,16 @@ std::string record_body(const RunRecord& r) {
   for (double v : r.orbit) put(o, v);
   o << '\t' << clean(r.fts_rule);
   put(o, r.fts_time);
+  if (const auto& c = r.command_link) {
+    o << "\tL\t1";
+    for (double v : {c->min_margin_db, c->min_margin_time, c->first_below_nominal, c->first_below_worst,
+                     c->seconds_below_nominal, c->seconds_below_worst, c->margin_at_command_db, c->command_time,
+                     c->min_in_view_margin_db, c->min_in_view_time, c->seconds_out_of_view})
+      put(o, v);
+    o << '\t' << static_cast<int>(c->command) << '\t' << c->samples;
+  } else {
+    o << "\tL\t0";
+  }
   o << '\t' << r.dispersed.size();
   for (double v : r.dispersed) put(o, v);
   o << '\t' << r.impacts.size();
@@ -140,6 +150,22 @@ bool parse_checked(const std::string& line, RunRecord& r, std::uint32_t& check) 
     r.fts_rule = next();
     if (r.fts_rule == "-") r.fts_rule.clear();
     r.fts_time = num();
+    if (next() != "L") return false;
+    const std::string has_link = next();
+    if (has_link == "1") {
+      link::CommandLinkRecord c;
+      for (double* v : {&c.min_margin_db, &c.min_margin_time, &c.first_below_nominal, &c.first_below_worst,
+                        &c.seconds_below_nominal, &c.seconds_below_worst, &c.margin_at_command_db, &c.command_time,
+                        &c.min_in_view_margin_db, &c.min_in_view_time, &c.seconds_out_of_view})
+        *v = num();
+      const int command = std::stoi(next());
+      if (command < 0 || command > 2) return false;
+      c.command = static_cast<link::CommandOutcome>(command);
+      c.samples = std::stol(next());
+      r.command_link = c;
+    } else if (has_link != "0") {
+      return false;
+    }
     const std::size_t nd = std::stoull(next());
     if (nd > 10000) return false;
     for (std::size_t k = 0; k < nd; ++k) r.dispersed.push_back(num());
@@ -209,7 +235,8 @@ LineRead next_line(std::istream& in, std::string& line) {
 using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
 
 bool is_header(const std::string& line) {
-  return line.rfind(std::string(kHeaderTag) + "\t", 0) == 0 || line.rfind("FPJ2\t", 0) == 0 || line.rfind("H\t", 0) == 0;
+  return line.rfind(std::string(kHeaderTag) + "\t", 0) == 0 || line.rfind("FPJ3\t", 0) == 0 || line.rfind("FPJ2\t", 0) == 0 ||
+         line.rfind("H\t", 0) == 0;
 }
 
 }  // namespace
@@ -321,6 +348,9 @@ void check_journal_header(const std::string& path, const std::string& campaign_k
   if (first.rfind("H\t", 0) == 0)
     throw std::runtime_error(path + " was written by an older footprint, without a check per record; it cannot be "
                              "resumed safely: remove it (and the results file beside it) and run the campaign afresh");
+  if (first.rfind("FPJ3\t", 0) == 0)
+    throw std::runtime_error(path + " was written by an older footprint, without the command link of each run; it cannot "
+                             "be resumed: remove it (and the results file beside it) and run the campaign afresh");
   if (first.rfind("FPJ2\t", 0) == 0)
     throw std::runtime_error(path + " was written by an older footprint, without the FTS rule of each run; it cannot be "
                              "resumed: remove it (and the results file beside it) and run the campaign afresh");

@@ -31,8 +31,27 @@ Impact impact_of(const dynamics::Environment& env, double t, const dynamics::Sta
 
 }  // namespace
 
+namespace {
+
+bool same_value(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+bool same_link(const std::optional<link::CommandLinkRecord>& a, const std::optional<link::CommandLinkRecord>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  if (!a) return true;
+  return same_value(a->min_margin_db, b->min_margin_db) && same_value(a->min_margin_time, b->min_margin_time) &&
+         same_value(a->first_below_nominal, b->first_below_nominal) &&
+         same_value(a->first_below_worst, b->first_below_worst) && a->seconds_below_nominal == b->seconds_below_nominal &&
+         a->seconds_below_worst == b->seconds_below_worst && same_value(a->margin_at_command_db, b->margin_at_command_db) &&
+         a->command == b->command && same_value(a->command_time, b->command_time) && a->samples == b->samples &&
+         same_value(a->min_in_view_margin_db, b->min_in_view_margin_db) &&
+         same_value(a->min_in_view_time, b->min_in_view_time) && a->seconds_out_of_view == b->seconds_out_of_view;
+}
+
+}  // namespace
+
 bool same_outcome(const RunRecord& a, const RunRecord& b) {
   if (a.dispersed != b.dispersed || a.impacts.size() != b.impacts.size() || a.end != b.end) return false;
+  if (!same_link(a.command_link, b.command_link)) return false;
   for (std::size_t i = 0; i < a.impacts.size(); ++i) {
     const Impact &x = a.impacts[i], &y = b.impacts[i];
     if (x.body_id != y.body_id || x.t != y.t || x.r_g != y.r_g || x.mass != y.mass || x.speed != y.speed) return false;
@@ -81,6 +100,10 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flig
     if (ctx.max_time > 0.0) settings.max_time = ctx.max_time;
     settings.record_history = flight != nullptr;
     settings.sample_interval = sample_interval;
+    if (ctx.links) {
+      settings.command_link = ctx.command_link;
+      settings.command_link.links = ctx.links.get();
+    }
     if (flight) flight->environment = launch->environment;
     vehicle::VehicleRunResult local;
     vehicle::VehicleRunResult& r = flight ? flight->vehicle : local;
@@ -97,6 +120,7 @@ RunRecord fly_run(const CampaignContext& ctx, std::uint64_t run, RunFlight* flig
     rec.fts_rule = r.fts_rule;
     rec.fts_time = r.fts_time;
     rec.rhs_evaluations = r.rhs_evaluations;
+    rec.command_link = r.command_link;
     rec.end = r.status != propagation::Status::completed ? propagation::to_string(r.status)
               : r.impacted                               ? "impact"
               : r.in_orbit                               ? "orbit"

@@ -4,6 +4,8 @@
 /// and return the impacts (and, for a replay, the whole flight).
 #include <array>
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,10 @@ struct CampaignContext {
   std::vector<FragmentClass> fragments;
   DispersionSet dispersions;
   std::uint64_t seed = 1;
+  /// The range's links (campaign section `link`): the FTS command link observed along every
+  /// run, and with command_link.in_the_loop the destruct taking effect only if it is received.
+  std::shared_ptr<const link::LinkSystem> links;
+  vehicle::CommandLinkSettings command_link;  ///< its `links` is set from `links` by fly_run
 };
 
 struct Impact {
@@ -83,6 +89,8 @@ struct RunRecord {
   /// destruct's delay ran out has a rule but another end.
   std::string fts_rule;
   double fts_time = NAN;
+  /// The FTS command link along the vehicle's flight (campaigns with a `link` section)
+  std::optional<link::CommandLinkRecord> command_link;
 };
 
 /// True if two records of a run have bit-identical dispersed values and impacts (a replay).

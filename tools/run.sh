@@ -29,16 +29,37 @@ echo
 "$fp" link "$out/campaign-delta2-failures.h5" --config "$root/configs/link-delta2.yaml" --out "$out/link-campaign.h5" \
   | sed '/^run_[0-9]* [a-z0-9_]* ([^)]*, [a-z]*): /d'   # per flight the command summary (each link's figures are in the file)
 echo
+"$fp" analyze "$out/campaign-delta2-failures.h5" --config "$root/configs/analysis-delta2.yaml" --out "$out/analysis.h5" \
+  > /dev/null
+# The worst command link of each failure mode (the analysis names the run), re-flown and its
+# links computed: the report draws their margin against time with the nominal's.
+rm -rf "$out/worst-link"
+mkdir -p "$out/worst-link"
+worst=()
+while read -r mode run; do
+  "$fp" replay "$out/campaign-delta2-failures.h5" "$run" --out "$out/worst-link/$mode-run$run.h5" > /dev/null
+  "$fp" link "$out/worst-link/$mode-run$run.h5" --config "$root/configs/link-delta2.yaml" \
+    --out "$out/worst-link/link-$mode-run$run.h5" > /dev/null
+  worst+=(--link "$out/worst-link/link-$mode-run$run.h5")
+done < <(/usr/bin/python3 -c '
+import sys, h5py
+m = h5py.File(sys.argv[1])["/command_link/modes"]
+text = lambda v: v.decode() if isinstance(v, bytes) else str(v)
+for label, run in zip(m["label"][()].ravel(), m["worst_run"][()].ravel()):
+    if text(label) != "nominal":
+        print(text(label), int(run))' "$out/analysis.h5")
+echo "re-flown: the worst command link of $(( ${#worst[@]} / 2 )) failure modes (results/worst-link)"
 rm -rf "$out/report"
-"$fp" report "$out/campaign-delta2-failures.h5" --out "$out/report" --analysis-config "$root/configs/analysis-delta2.yaml" \
-  --link "$out/link-delta2-guided.h5" --link "$out/link-campaign.h5"
-"$fp" export "$out/report/analysis.h5" --kml "$out/footprint.kml" --geojson "$out/footprint.geojson" \
+"$fp" report "$out/campaign-delta2-failures.h5" --out "$out/report" --analysis "$out/analysis.h5" \
+  --link "$out/link-delta2-guided.h5" "${worst[@]}" --link "$out/link-campaign.h5"
+"$fp" export "$out/analysis.h5" --kml "$out/footprint.kml" --geojson "$out/footprint.geojson" \
   --csv "$out/impacts.csv"
 echo
 echo "results in $out:"
 echo "  report/index.html                 the footprint report (open it in a browser)"
 echo "  campaign-delta2-failures.h5       runs, impacts, nominal with IIP trace, histories (h5ls -r)"
-echo "  report/analysis.h5                footprint statistics, probability grids, Ec, IIP"
+echo "  analysis.h5                       footprint statistics, probability grids, Ec, IIP, the command link"
 echo "  footprint.kml / .geojson / impacts.csv   for Google Earth, QGIS, a spreadsheet"
 echo "  delta2-guided.h5                  the nominal ascent's full history"
 echo "  link-*.h5                         link margins along the ascent and the recorded runs"
+echo "  worst-link/                       the worst command link of each failure mode, re-flown, with its margins"

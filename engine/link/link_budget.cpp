@@ -65,29 +65,59 @@ double PlumeTable::at(double angle_from_aft) const {
   return empty() ? 0.0 : interpolate(angle, attenuation_db, angle_from_aft);
 }
 
-LinkSample evaluate(const LinkBudget& b, const Eigen::Vector3d& far, const GroundStation* station,
-                    const std::vector<const AntennaPattern*>& antennas, const Eigen::Vector3d& vehicle,
-                    const Eigen::Matrix3d& c_bg, bool plume_on, const earth::Ellipsoid& shape) {
-  LinkSample s;
-  const Eigen::Vector3d to_far = far - vehicle;
-  s.range_m = to_far.norm();
-  s.elevation = std::numeric_limits<double>::quiet_NaN();
-  s.visible = !earth_blocks(far, vehicle, shape, b.grazing_height);
+namespace {
+
+/// Whether the far end sees the vehicle (the Earth, the station's mask); its elevation (NaN for a relay).
+bool in_view(const LinkBudget& b, const Eigen::Vector3d& far, const GroundStation* station, const Eigen::Vector3d& vehicle,
+             const earth::Ellipsoid& shape, double& elevation_at_station) {
+  elevation_at_station = std::numeric_limits<double>::quiet_NaN();
+  bool visible = !earth_blocks(far, vehicle, shape, b.grazing_height);
   if (station) {
-    s.elevation = elevation(station->position, station->up, vehicle);
-    s.visible = s.visible && s.elevation >= station->mask_elevation(azimuth(station->position, station->ned_from_ecef, vehicle));
+    elevation_at_station = elevation(station->position, station->up, vehicle);
+    visible = visible &&
+              elevation_at_station >= station->mask_elevation(azimuth(station->position, station->ned_from_ecef, vehicle));
   }
-  const LookAngles look = look_angles(c_bg * to_far);
+  return visible;
+}
+
+/// The sample's gain, path loss, plume and margin along the line of sight `to_far` (body axes).
+void fill_budget(const LinkBudget& b, const std::vector<const AntennaPattern*>& antennas, const Eigen::Vector3d& to_far_b,
+                 bool plume_on, LinkSample& s) {
+  const LookAngles look = look_angles(to_far_b);
   s.theta = look.theta;
   s.phi = look.phi;
   s.gain_dbi = combined_gain_dbi(antennas, b.combining, look.theta, look.phi);
   s.path_loss_db = free_space_path_loss_db(b.frequency_hz, s.range_m);
   s.plume_db = plume_on ? b.plume.at(std::numbers::pi - look.theta) : 0.0;
   const double received = b.eirp_dbw + s.gain_dbi - s.path_loss_db - b.losses_db - s.plume_db;  // dBW before the receiver
-  const double margin = b.by_cn0 ? received + b.g_over_t_dbk - kBoltzmannDb - b.required_cn0_dbhz
-                                 : received + kDbwToDbm + b.far_gain_dbi - b.threshold_dbm;
-  s.margin_db = s.visible ? margin : -std::numeric_limits<double>::infinity();
+  s.margin_db = b.by_cn0 ? received + b.g_over_t_dbk - kBoltzmannDb - b.required_cn0_dbhz
+                         : received + kDbwToDbm + b.far_gain_dbi - b.threshold_dbm;
+}
+
+}  // namespace
+
+LinkSample evaluate(const LinkBudget& b, const Eigen::Vector3d& far, const GroundStation* station,
+                    const std::vector<const AntennaPattern*>& antennas, const Eigen::Vector3d& vehicle,
+                    const Eigen::Matrix3d& c_bg, bool plume_on, const earth::Ellipsoid& shape) {
+  LinkSample s;
+  const Eigen::Vector3d to_far = far - vehicle;
+  s.range_m = to_far.norm();
+  s.visible = in_view(b, far, station, vehicle, shape, s.elevation);
+  fill_budget(b, antennas, c_bg * to_far, plume_on, s);
+  if (!s.visible) s.margin_db = -std::numeric_limits<double>::infinity();
   return s;
+}
+
+double margin_db(const LinkBudget& b, const Eigen::Vector3d& far, const GroundStation* station,
+                 const std::vector<const AntennaPattern*>& antennas, const Eigen::Vector3d& vehicle,
+                 const Eigen::Matrix3d& c_bg, bool plume_on, const earth::Ellipsoid& shape) {
+  double elevation_at_station;
+  if (!in_view(b, far, station, vehicle, shape, elevation_at_station)) return -std::numeric_limits<double>::infinity();
+  LinkSample s;
+  const Eigen::Vector3d to_far = far - vehicle;
+  s.range_m = to_far.norm();
+  fill_budget(b, antennas, c_bg * to_far, plume_on, s);
+  return s.margin_db;
 }
 
 }  // namespace fp::link

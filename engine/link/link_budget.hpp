@@ -87,5 +87,10 @@ struct LinkSample {
 LinkSample evaluate(const LinkBudget& budget, const Eigen::Vector3d& far, const GroundStation* station,
                     const std::vector<const AntennaPattern*>& antennas, const Eigen::Vector3d& vehicle,
                     const Eigen::Matrix3d& c_bg, bool plume_on, const earth::Ellipsoid& shape);
+/// evaluate()'s margin_db alone, the antennas not consulted when the far end is out of view (an
+/// observer's hot path).
+double margin_db(const LinkBudget& budget, const Eigen::Vector3d& far, const GroundStation* station,
+                 const std::vector<const AntennaPattern*>& antennas, const Eigen::Vector3d& vehicle,
+                 const Eigen::Matrix3d& c_bg, bool plume_on, const earth::Ellipsoid& shape);
 
 }  // namespace fp::link

@@ -1,16 +1,33 @@
 #include "link/link_system.hpp"
 
+#include <utility>
+
 namespace fp::link {
 
-LinkSample LinkSystem::evaluate(std::size_t k, double t, const Eigen::Vector3d& r_g, const Eigen::Matrix3d& c_bg,
-                                bool plume_on, const std::vector<const AntennaPattern*>& patterns) const {
-  const LinkDefinition& l = links[k];
+namespace {
+
+/// The far end of link k at t: its ECEF position, and the station (nullptr: a relay).
+std::pair<Eigen::Vector3d, const GroundStation*> far_end_of(const LinkSystem& s, std::size_t k, double t) {
+  const LinkDefinition& l = s.links[k];
   if (l.station >= 0) {
-    const GroundStation& s = stations[static_cast<std::size_t>(l.station)];
-    return link::evaluate(l.budget, s.position, &s, patterns, r_g, c_bg, plume_on, shape);
+    const GroundStation& g = s.stations[static_cast<std::size_t>(l.station)];
+    return {g.position, &g};
   }
-  return link::evaluate(l.budget, relays[static_cast<std::size_t>(l.relay)].position(t), nullptr, patterns, r_g, c_bg,
-                        plume_on, shape);
+  return {s.relays[static_cast<std::size_t>(l.relay)].position(t), nullptr};
+}
+
+}  // namespace
+
+LinkSample LinkSystem::evaluate(std::size_t k, double t, const Eigen::Vector3d& r_g, const Eigen::Matrix3d& c_bg, bool plume_on,
+                                const std::vector<const AntennaPattern*>& patterns) const {
+  const auto [far, station] = far_end_of(*this, k, t);
+  return link::evaluate(links[k].budget, far, station, patterns, r_g, c_bg, plume_on, shape);
+}
+
+double LinkSystem::margin_db(std::size_t k, double t, const Eigen::Vector3d& r_g, const Eigen::Matrix3d& c_bg,
+                             bool plume_on, const std::vector<const AntennaPattern*>& patterns) const {
+  const auto [far, station] = far_end_of(*this, k, t);
+  return link::margin_db(links[k].budget, far, station, patterns, r_g, c_bg, plume_on, shape);
 }
 
 std::vector<const AntennaPattern*> LinkSystem::patterns(std::size_t k) const {

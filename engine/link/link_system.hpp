@@ -43,6 +43,9 @@ struct LinkSystem {
   /// evaluates many samples (nothing is allocated per sample).
   LinkSample evaluate(std::size_t k, double t, const Eigen::Vector3d& r_g, const Eigen::Matrix3d& c_bg, bool plume_on,
                       const std::vector<const AntennaPattern*>& antennas) const;
+  /// evaluate()'s margin alone (-inf out of view), cheaper when the far end is out of view.
+  double margin_db(std::size_t k, double t, const Eigen::Vector3d& r_g, const Eigen::Matrix3d& c_bg, bool plume_on,
+                   const std::vector<const AntennaPattern*>& antennas) const;
   /// The far end's name of link k.
   const std::string& far_end(std::size_t k) const;
   /// The antennas of link k.

@@ -159,12 +159,25 @@ bool VehicleEvents::fts_violation(const std::string& rule, double t, const Vehic
   fts_rule_ = rule;
   fts_time_ = t;
   timeline_.push_back({"fts rule " + rule, t, x});
-  if (!(model_->fts.delay > 0)) {
+  command_due_ = t + model_->fts.delay;
+  if (!(model_->fts.delay > 0)) return send_destruct(t, x);
+  schedule_at(command_due_, fts_destruct_kind, 0);
+  return true;
+}
+
+bool VehicleEvents::send_destruct(double t, const VehicleState& x) {
+  if (!command_received || command_received(t, x)) {
     mode_->broken_up = terminated_ = true;
     timeline_.push_back({"flight termination", t, x});
     return false;
   }
-  schedule_at(t + model_->fts.delay, fts_destruct_kind, 0);
+  const double next = t + command_retry_step;
+  if (next <= command_due_ + command_retry_window * (1 + 1e-12)) {
+    schedule_at(next, fts_destruct_kind, 0);
+    return true;
+  }
+  command_lost_ = true;
+  timeline_.push_back({"fts command not received", t, x});
   return true;
 }
 
@@ -323,9 +336,7 @@ bool VehicleEvents::run_due(double t, VehicleState& x) {
     } else if (s.kind == guided_cutoff_kind) {
       guided_cutoff(t, x);
     } else if (s.kind == fts_destruct_kind) {
-      mode_->broken_up = terminated_ = true;
-      timeline_.push_back({"flight termination", t, x});
-      return false;
+      if (!send_destruct(t, x)) return false;
     } else if (s.kind == fts_gate_kind) {
       const mission::GroundLine& gate = model_->fts.gates[k].line;
       if (fts_armed() && !past_gate(gate, t, x) && !fts_violation("gate " + gate.name(), t, x)) return false;

@@ -6,6 +6,7 @@
 /// A jettison moves the CM of the remaining stack (state reset) and hands the separated
 /// element over as a debris body to be flown on its own.
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,14 @@ class VehicleEvents {
   /// Stop at the final burnout when the orbit's perigee is above this altitude (m).
   double orbit_perigee_altitude = 100e3;
 
+  /// The destruct command's uplink (the link in the loop): asked, when the command is due,
+  /// whether the vehicle receives it; unset: it always does. Not received, it is sent again
+  /// every `command_retry_step` s until `command_retry_window` s after it was due; then the
+  /// vehicle flies on unterminated (command_lost()) and no other rule fires.
+  std::function<bool(double t, const VehicleState& x)> command_received;
+  double command_retry_window = 0.0, command_retry_step = 0.1;
+  bool command_lost() const { return command_lost_; }
+
  private:
   /// Runs the scheduled entries due by t; false if the flight stops there.
   bool run_due(double t, VehicleState& x);
@@ -102,6 +111,11 @@ class VehicleEvents {
   /// A rule violated at t: recorded, and the destruct now (false: the flight stops) or
   /// scheduled `delay` later (true).
   bool fts_violation(const std::string& rule, double t, const VehicleState& x);
+  /// The destruct command sent at t: the flight stops if it is received (false), else it is
+  /// retried or given up (true).
+  bool send_destruct(double t, const VehicleState& x);
+  double command_due_ = NAN;  ///< s: when the destruct command was first due
+  bool command_lost_ = false;
   /// Whether a rule can still fire: none has, and the system is not safed (burnout).
   bool fts_armed() const;
   /// The IIP the rules see: mission::kepler_impact in two passes (metres from the conic's).

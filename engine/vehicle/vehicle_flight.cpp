@@ -15,19 +15,35 @@ struct HistorySink {
   void operator()(double t, const VehicleState& x) const { out->push_back({t, x, sys->diagnose(x, t)}); }
 };
 
+/// Samples the FTS command link's margin at a fixed rate.
+struct LinkSink {
+  link::CommandLinkWatch* watch;
+  const dynamics::Environment* env;
+  const VehicleMode* mode;
+  void operator()(double t, const VehicleState& x) const { watch->sample(t, command_margin(*watch, *env, *mode, t, x)); }
+};
+
+/// The flight's observers: the history and the command link (each only when asked for).
 class Recorder {
  public:
-  Recorder(const VehicleSystem& sys, double dt, bool keep, std::vector<VehicleSample>& out)
-      : keep_(keep), sampler_(0.0, dt, HistorySink{&sys, &out}) {}
+  Recorder(const VehicleSystem& sys, double dt, bool keep, std::vector<VehicleSample>& out,
+           link::CommandLinkWatch* watch, const VehicleMode& mode)
+      : keep_(keep),
+        sampler_(0.0, dt, HistorySink{&sys, &out}),
+        watch_(watch),
+        link_(0.0, watch ? watch->sample_interval() : 1.0, LinkSink{watch, &sys.environment(), &mode}) {}
   template <class Dense>
   void on_step(const Dense& d, double t0, double t1) {
     if (keep_) sampler_.on_step(d, t0, t1);
+    if (watch_) link_.on_step(d, t0, t1);
   }
   void on_event(int, double, const VehicleState&) {}
 
  private:
   bool keep_;
   propagation::FixedRateSampler<VehicleState, HistorySink> sampler_;
+  link::CommandLinkWatch* watch_;
+  propagation::FixedRateSampler<VehicleState, LinkSink> link_;
 };
 
 }  // namespace
@@ -64,7 +80,24 @@ VehicleRunResult fly_vehicle(std::shared_ptr<const dynamics::Environment> env,
   const VehicleSystem system(env, model, &mode);
   VehicleEvents events(system, mode, altitude_breakpoints, settings.integrator.restart_at_kinks);
   events.orbit_perigee_altitude = settings.orbit_perigee_altitude;
-  Recorder rec(system, settings.sample_interval, settings.record_history, out.history);
+  const CommandLinkSettings& cl = settings.command_link;
+  std::optional<link::CommandLinkWatch> watch;
+  if (cl.links) {
+    watch.emplace(*cl.links, cl.sample_interval);
+    watch->sample(0.0, command_margin(*watch, *env, mode, 0.0, x0));
+    link::CommandLinkRecord& r = watch->record();
+    // The margin when the command is first due; with the link in the loop it decides.
+    events.command_received = [&watch, &r, &mode, &cl, env = env.get()](double t, const VehicleState& x) {
+      const double m = command_margin(*watch, *env, mode, t, x);
+      if (std::isnan(r.margin_at_command_db)) r.margin_at_command_db = m;
+      const bool received = !cl.in_the_loop || m >= cl.closes_at_db;
+      if (received) r.command_time = t;
+      return received;
+    };
+    events.command_retry_window = cl.retry_window;
+    events.command_retry_step = cl.retry_step;
+  }
+  Recorder rec(system, settings.sample_interval, settings.record_history, out.history, watch ? &*watch : nullptr, mode);
   if (settings.record_history) {
     out.history.reserve(static_cast<std::size_t>(std::min(settings.max_time / settings.sample_interval, 1024.0)) + 2);
     out.history.push_back({0.0, x0, system.diagnose(x0, 0.0)});
@@ -84,6 +117,12 @@ VehicleRunResult fly_vehicle(std::shared_ptr<const dynamics::Environment> env,
   out.terminated = events.terminated();
   out.fts_rule = events.fts_rule();
   out.fts_time = events.fts_time();
+  if (watch) {
+    out.command_link = watch->record();
+    out.command_link->command = events.terminated()      ? link::CommandOutcome::received
+                                : events.command_lost() ? link::CommandOutcome::lost
+                                                        : link::CommandOutcome::none;
+  }
   out.final_state = o.x;
   out.final_time = o.t;
   try {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mission/simulation.hpp"
+#include "vehicle/command_link.hpp"
 #include "vehicle/vehicle_events.hpp"
 
 namespace fp::vehicle {
@@ -40,6 +41,8 @@ struct VehicleRunResult {
   double final_time = 0.0;
   mass::MassState final_mass;         ///< its mass properties there (in its final mode)
   std::int64_t steps = 0, rhs_evaluations = 0;  ///< the vehicle, then all debris added
+  /// The FTS command link along the vehicle's flight (with VehicleFlightSettings::command_link)
+  std::optional<link::CommandLinkRecord> command_link;
 };
 
 struct VehicleFlightSettings {
@@ -52,6 +55,7 @@ struct VehicleFlightSettings {
   bool record_history = true;
   bool fly_debris = true;
   double orbit_perigee_altitude = 100e3;  ///< m: stop at final burnout above this perigee
+  CommandLinkSettings command_link;       ///< the FTS command link observed (and in the loop)
 };
 
 /// The state on the pad: CM above the site by the pad height, at rest on the rotating Earth,

@@ -291,3 +291,57 @@ TEST_CASE("a sample in which every run gave 0 is bounded by the people within re
   CHECK(analysis::verdict({}, 1e-4) == "undecided (every sampled run gives 0)");
   CHECK(analysis::verdict({1e-5, 1e-6, 8e-6, 1.2e-5}, 1e-4) == "within");
 }
+
+TEST_CASE("the FTS command link per stratum and mode, worked out by hand", "[assessment][strata][link]") {
+  // Stratum A's three runs: least margins 20, 8 and -inf dB (out of every view for 30 s, 2 dB
+  // at the least in view); two destructs due, one received (3 dB at the command), one lost
+  // (-5 dB: the vehicle flew on, its two impacts 2e-3 casualties). The nominal stratum's two
+  // runs hold 30 dB.
+  Builder b;
+  b.stratum("nominal", 0.9, 2, true);
+  b.stratum("A", 0.06, 3, false);
+  b.r.link = b.r.link_in_the_loop = true;
+  const double least[] = {30, 30, 20, 8, -INFINITY};
+  const double at_command[] = {NAN, NAN, NAN, 3, -5};
+  const char* outcome[] = {"none", "none", "none", "received", "lost"};
+  for (int i = 0; i < 5; ++i) {
+    const auto id = b.run(i < 2 ? 0 : 1);
+    auto& row = b.r.runs.back();
+    row.link_min_margin = least[i];
+    row.link_margin_at_command = at_command[i];
+    row.link_min_margin_in_view = i == 4 ? 2.0 : least[i];
+    row.link_seconds_out_of_view = i == 4 ? 30.0 : 0.0;
+    row.fts_command = outcome[i];
+    if (i == 4)
+      for (int k = 0; k < 2; ++k) b.impact(id, 27.5, -80 + 0.2 * k);
+  }
+  const auto a = assessment::assess(b.r, settings(), half_plane(-90));
+  REQUIRE(a.command_link);
+  const auto& c = *a.command_link;
+  REQUIRE(c.strata.size() == 2);
+  const auto& s = c.strata[1];
+  CHECK(s.label == "A");
+  CHECK(s.runs == 3);
+  CHECK(s.closed_share == Approx(2.0 / 3));
+  CHECK(s.worst_case_share == Approx(2.0 / 3));
+  CHECK(s.nominal_share == Approx(1.0 / 3));
+  CHECK(s.commanded == 2);
+  CHECK(s.received_share == Approx(0.5));
+  CHECK(s.lost == 1);
+  CHECK(s.lost_probability == Approx(0.02));
+  CHECK(s.lost_ec == Approx(0.02 * 2e-3));
+  CHECK(s.out_of_view_share == Approx(1.0 / 3));
+  CHECK(s.worst_run == 4);  // the deepest dropout in view
+  CHECK(s.worst_margin == 2.0);
+  CHECK(c.strata[0].out_of_view_share == 0.0);
+  CHECK(c.strata[0].closed_share == 1.0);
+  CHECK(c.strata[0].nominal_share == 1.0);
+  CHECK(std::isnan(c.strata[0].received_share));  // nothing commanded
+  CHECK(c.lost == 1);
+  CHECK(c.lost_ec == Approx(s.lost_ec));
+  REQUIRE(a.casualty);
+  CHECK(c.lost_ec_share == Approx(1.0));  // the only casualties are the lost run's
+  REQUIRE(c.modes.size() == 2);
+  CHECK(c.modes[1].phase_name == "all");
+  CHECK(c.modes[1].lost_probability == Approx(0.02));
+}

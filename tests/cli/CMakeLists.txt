@@ -7,3 +7,4 @@ add_test(NAME merge_stream_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_mer
 add_test(NAME reconstruct_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reconstruct_cli.sh $<TARGET_FILE:footprint> ${CMAKE_SOURCE_DIR})
 add_test(NAME sequential_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sequential_cli.sh $<TARGET_FILE:footprint> ${CMAKE_SOURCE_DIR})
 add_test(NAME link_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_link_cli.sh $<TARGET_FILE:footprint> ${CMAKE_SOURCE_DIR})
+add_test(NAME campaign_link_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_link_cli.sh $<TARGET_FILE:footprint> ${CMAKE_SOURCE_DIR})

@@ -29,7 +29,7 @@ check "a damaged journal is resumed, naming what it dropped" "run --out $tmp/j.h
 check "the damaged runs were flown again: the results equal the undisturbed campaign's" "same $tmp/ref.h5 $tmp/j.h5"
 check "the journal was compacted: a second resume drops nothing" "run --out $tmp/j.h5 --resume > /dev/null 2> $tmp/err.txt && [ ! -s $tmp/err.txt ]"
 check "the dropped lines are kept aside" "[ \$(wc -l < $tmp/j.h5.journal.rejected) = 7 ]"
-check "a journal of the format without checks is refused with a clear message" "sed '1s/^FPJ3/H/' $tmp/ref.h5.journal > $tmp/old.h5.journal && ! run --out $tmp/old.h5 --resume 2> $tmp/err.txt && grep -q 'older footprint, without a check per record' $tmp/err.txt"
+check "a journal of the format without checks is refused with a clear message" "sed '1s/^FPJ4/H/' $tmp/ref.h5.journal > $tmp/old.h5.journal && ! run --out $tmp/old.h5 --resume 2> $tmp/err.txt && grep -q 'older footprint, without a check per record' $tmp/err.txt"
 
 # Results and journal compared by merge and replay (the per-run CRC in /runs/journal_check).
 check "replay confirms the run against its journal" "$fp replay $tmp/ref.h5 7 --out $tmp/r7.h5 | grep -q 'the results file and its journal agree on this run'"

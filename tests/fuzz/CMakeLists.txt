@@ -14,7 +14,7 @@ foreach(spec
     "country_table|${K}/population/world-countries-30.csv"
     "link|${C}/link-delta2.yaml"
     "antenna_pattern|${K}/link/cardioid-30deg.csv"
-    "journal|${K}/journal/delta2-failures-4runs.journal"
+    "journal|${K}/journal/delta2-failures-5runs.journal"
     "webcast|${K}/tracking/ses9-40-80s.json"
     "tracking_csv|${K}/tracking/delta2-ecef-0-120s.csv|${K}/tracking/delta2-positions-0-120s.csv")
   string(REPLACE "|" ";" parts "${spec}")

@@ -2,7 +2,7 @@
 // hand for one geometry; elevation and Earth blockage between a station and a geostationary
 // satellite against the spherical closed form; an isotropic antenna's margin independent of the
 // attitude; a spin about the body X axis sweeping phi at the spin rate; antenna combining, the
-// plume table and the station's azimuth mask.
+// plume table and the station's azimuth mask; the margin alone (the observer's hot path) against the sample.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -185,4 +185,30 @@ TEST_CASE("a relay on a geosynchronous orbit: fixed at i = 0, the figure eight a
   const Eigen::Vector3d h = drift.position(day / 8);
   CHECK(std::atan2(h.y(), h.x()) - (-41 * kDeg) == Approx(std::atan(std::cos(i)) - std::numbers::pi / 4).margin(1e-12));
   CHECK((drift.position(0.3 * day + day) - drift.position(0.3 * day)).norm() < 1e-3);
+}
+
+TEST_CASE("the margin alone is the sample's margin, in view and out of it", "[link]") {
+  // A directional pattern and the plume, the vehicle anywhere from below the horizon to far
+  // above it, any attitude: margin_db() gives evaluate()'s margin_db bit for bit (-inf out of view).
+  const earth::Ellipsoid wgs84 = earth::Ellipsoid::wgs84();
+  const GroundStation cape = GroundStation::at("cape", {28.48 * kDeg, -80.57 * kDeg, 10}, wgs84, 2 * kDeg);
+  const AntennaPattern forward({0, 90 * kDeg, std::numbers::pi}, {0, std::numbers::pi}, {5, 5, -3, -3, -20, -20});
+  LinkBudget b = uhf();
+  b.plume.angle = {0, 0.3};
+  b.plume.attenuation_db = {20, 0};
+  std::mt19937_64 g(11);
+  std::normal_distribution<double> n(0, 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  int seen = 0, hidden = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector3d v = wgs84.to_ecef({(20 + 15 * u(g)) * kDeg, (-90 + 40 * u(g)) * kDeg, 2e6 * u(g)});
+    const Eigen::Matrix3d c = Eigen::Quaterniond(n(g), n(g), n(g), n(g)).normalized().toRotationMatrix();
+    const bool plume = k % 2 == 0;
+    const LinkSample s = evaluate(b, cape.position, &cape, {&forward}, v, c, plume, wgs84);
+    const double m = margin_db(b, cape.position, &cape, {&forward}, v, c, plume, wgs84);
+    CHECK((m == s.margin_db));
+    (s.visible ? seen : hidden) += 1;
+  }
+  CHECK(seen > 50);
+  CHECK(hidden > 50);
 }

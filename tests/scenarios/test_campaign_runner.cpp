@@ -14,11 +14,25 @@ using K = vehicle::Failure::Kind;
 
 namespace {
 
+/// With the FTS command link observed from one isotropic station at the Cape.
 scenarios::CampaignContext context() {
   scenarios::FailureModel m;
   m.modes = {test::make_mode("nominal", K::none, 1), test::make_mode("cutoff", K::thrust_termination, 1, 20, 260),
              test::make_mode("breakup", K::breakup, 1, 10, 100)};
-  return test::ascent_context(m, {{"panels", 4, 1.0, 3.0, 1.0, dispersions::Uniform(5.0, 30.0)}}, 77);
+  scenarios::CampaignContext c =
+      test::ascent_context(m, {{"panels", 4, 1.0, 3.0, 1.0, dispersions::Uniform(5.0, 30.0)}}, 77);
+  auto links = std::make_shared<link::LinkSystem>();
+  links->stations.push_back(
+      link::GroundStation::at("cape", {0.497, -1.4062, 10.0}, earth::Ellipsoid::wgs84()));
+  link::LinkDefinition l;
+  l.station = 0;
+  l.budget.frequency_hz = 425e6;
+  l.budget.eirp_dbw = 10;
+  l.budget.threshold_dbm = -107;
+  links->links.push_back(l);
+  c.links = links;
+  c.command_link.sample_interval = 0.5;
+  return c;
 }
 
 std::string temp(const std::string& name) {
@@ -57,6 +71,8 @@ void same(const std::map<std::uint64_t, scenarios::RunRecord>& a, const std::map
 
 TEST_CASE("journal lines read back exactly") {
   const auto rec = scenarios::fly_run(context(), 3);
+  REQUIRE(rec.command_link);
+  CHECK(rec.command_link->samples > 100);
   scenarios::RunRecord back;
   REQUIRE(scenarios::parse_journal_line(scenarios::journal_line(rec), back));
   CHECK(scenarios::journal_line(back) == scenarios::journal_line(rec));

@@ -34,6 +34,21 @@ scenarios::RunRecord record(std::uint64_t run) {
     r.fts_rule = "destruct_line north limit";
     r.fts_time = 90.125 + run;
   }
+  if (run % 3 != 0) {  // a campaign's command link: one with no transmitter in view at some sample
+    link::CommandLinkRecord c;
+    c.min_margin_db = run % 3 == 1 ? -INFINITY : 4.0625 + run;
+    c.min_margin_time = 12.5 + run;
+    c.first_below_nominal = 3.0 + run;
+    c.seconds_below_nominal = 7.5;
+    c.seconds_below_worst = 0.5 * run;
+    c.margin_at_command_db = r.fts_rule.empty() ? NAN : 1.0 / 3.0;
+    c.command = r.fts_rule.empty() ? link::CommandOutcome::none : link::CommandOutcome::lost;
+    c.samples = 400 + static_cast<long>(run);
+    c.min_in_view_margin_db = 5.25 + run;
+    c.min_in_view_time = 13.5;
+    c.seconds_out_of_view = run % 3 == 1 ? 4.5 : 0.0;
+    r.command_link = c;
+  }
   for (int k = 0; k < 2; ++k) {
     scenarios::Impact im;
     im.body_id = k;
@@ -91,6 +106,20 @@ TEST_CASE("a clean journal reads back every record exactly") {
     CHECK(scenarios::journal_line(r) == scenarios::journal_line(record(id)));
     CHECK(r.fts_rule == record(id).fts_rule);
     CHECK((r.fts_time == record(id).fts_time || (std::isnan(r.fts_time) && std::isnan(record(id).fts_time))));
+    const scenarios::RunRecord expected = record(id);
+    REQUIRE(r.command_link.has_value() == expected.command_link.has_value());
+    if (r.command_link) {
+      const link::CommandLinkRecord &c = *r.command_link, &e = *expected.command_link;
+      CHECK(c.min_margin_db == e.min_margin_db);  // -inf too
+      CHECK(c.min_margin_time == e.min_margin_time);
+      CHECK(std::isnan(c.first_below_worst));
+      CHECK(c.seconds_below_worst == e.seconds_below_worst);
+      CHECK((c.margin_at_command_db == e.margin_at_command_db || std::isnan(e.margin_at_command_db)));
+      CHECK(c.command == e.command);
+      CHECK(c.samples == e.samples);
+      CHECK(c.min_in_view_margin_db == e.min_in_view_margin_db);
+      CHECK(c.seconds_out_of_view == e.seconds_out_of_view);
+    }
   }
   CHECK(index.records.at(7).check == scenarios::journal_check(record(7)));
 }
@@ -101,7 +130,7 @@ TEST_CASE("a changed digit in an impact, a dispersed value or the end text fails
   lat.precision(17);
   lat << record(3).impacts[0].latitude;
   ls[1 + 3] = flip_digit_after(ls[1 + 3], lat.str().substr(0, 4));  // the latitude of run 3's first impact
-  ls[1 + 8] = flip_digit_after(ls[1 + 8], "nan\t2\t");  // the first of its two dispersed values
+  ls[1 + 8] = flip_digit_after(ls[1 + 8], "\t2\t1.");  // the first of its two dispersed values
   std::string& end = ls[1 + 11];
   end.replace(end.find("\timpact\t"), 8, "\timpacu\t");
   const auto index = scenarios::index_journal(write("digits", ls), {20, 0, 1});

@@ -1,1 +1,1 @@
-fp_test(test_vehicle SOURCES test_thesis_case.cpp test_vehicle_physics.cpp test_point_c1.cpp test_failures.cpp test_ascent.cpp test_dispersion_hooks.cpp test_flight_limits.cpp test_staging_autopilot.cpp test_command_blend.cpp test_fts_rules.cpp LIBS fp_config fp_vehicle)
+fp_test(test_vehicle SOURCES test_thesis_case.cpp test_vehicle_physics.cpp test_point_c1.cpp test_failures.cpp test_ascent.cpp test_dispersion_hooks.cpp test_flight_limits.cpp test_staging_autopilot.cpp test_command_blend.cpp test_fts_rules.cpp test_command_link.cpp LIBS fp_config fp_vehicle)

@@ -43,6 +43,7 @@ Assessment assess(const CampaignResults& results, const Settings& settings,
   detail::build_individual_risk(a);
   detail::build_crossings(a);
   detail::build_fts(a);
+  detail::build_command_link(results, a);
   return a;
 }
 

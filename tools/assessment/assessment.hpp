@@ -75,6 +75,9 @@ struct RunInfo {
   double fts_time = 0;   ///< s after liftoff; NaN none
   double failure_time = 0;  ///< s; +inf none
   double casualties = 0, casualties_smoothed = 0;  ///< the run's own (all in the open), with a population
+  double link_min_margin = NAN, link_margin_at_command = NAN;  ///< dB (RunRow)
+  double link_min_margin_in_view = NAN, link_seconds_out_of_view = 0;  ///< dB, s (RunRow)
+  std::string fts_command;  ///< none, received, lost; "" without a link section
 };
 
 /// Which flight termination rule ended the runs of a failure mode: runs, probability per flight,
@@ -86,6 +89,39 @@ struct FtsUse {
   double share = 0;        ///< of the mode's probability
   double mean_delay = 0;   ///< s from the failure's onset to the rule's violation (NaN: none)
   double ec = 0, ec_smoothed = 0;  ///< those runs' share of Ec per flight (with a population)
+};
+
+/// The FTS command link over the runs of one stratum (or one failure mode over all its phases):
+/// the weighted shares of runs whose best command link stayed at or above the margin that
+/// closes it, the worst-case and the nominal threshold from liftoff until the destruct or the
+/// end of the vehicle's flight; of the runs whose destruct command fell due, the share that
+/// received it when due; the runs whose command was lost (the link in the loop: the vehicle
+/// flew on unterminated) with their probability and Ec; and the run with the least margin.
+struct CommandLinkUse {
+  std::string label, mode_name, phase_name;  ///< phase_name "all" for a mode's row
+  std::size_t runs = 0;
+  double probability = 0;  ///< per flight
+  double closed_share = 0, worst_case_share = 0, nominal_share = 0;
+  std::size_t commanded = 0;   ///< runs whose destruct command fell due
+  double received_share = NAN;  ///< of those (weighted), the margin at the command >= closes_at
+  std::size_t lost = 0;
+  double lost_probability = 0, lost_ec = 0, lost_ec_smoothed = 0;
+  double out_of_view_share = 0;  ///< weighted share of runs out of every command transmitter's view at some sample
+  /// The run with the least margin while a command transmitter saw it (the deepest dropout of
+  /// the antennas, the attitude and the plume), and that margin (dB; NaN: no run in view)
+  std::uint64_t worst_run = 0;
+  double worst_margin = NAN;
+};
+
+struct CommandLinkResult {
+  bool in_the_loop = false;
+  double nominal_margin_db = 12, worst_case_margin_db = 6, closes_at_db = 0;
+  std::vector<CommandLinkUse> strata;  ///< every stratum with runs, in the strata's order
+  std::vector<CommandLinkUse> modes;   ///< every failure mode, its phases together
+  /// The runs whose destruct command was lost: their number, probability and Ec per flight
+  /// (raw and smoothed; 0 without a population) and their share of the total raw Ec.
+  std::size_t lost = 0;
+  double lost_probability = 0, lost_ec = 0, lost_ec_smoothed = 0, lost_ec_share = NAN;
 };
 
 /// A stratum of the estimator: (failure mode, flight phase) of the campaign's probability model,
@@ -299,6 +335,7 @@ struct Assessment {
   std::vector<TrackSample> iip, nominal;
   std::vector<CrossingResult> crossings;  ///< per settings.destruct_lines
   std::vector<FtsUse> fts;                ///< per (mode, rule), modes in order, rules by probability
+  std::optional<CommandLinkResult> command_link;  ///< campaigns with a link section
   std::vector<HazardArea> hazard_areas;   ///< per settings.hazard_areas
 };
 

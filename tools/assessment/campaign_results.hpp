@@ -2,6 +2,7 @@
 /// \file
 /// The parts of a campaign results file (tools/output/campaign_file.hpp) an assessment reads,
 /// as plain values: SI and radians (output::read_campaign_results converts the file's degrees).
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,6 +21,13 @@ struct RunRow {
   double weight = 0;         ///< recorded P(s) / n_s; NaN in files older than the weights
   std::string fts_rule;      ///< the FTS rule violated: rate, destruct_line NAME, gate NAME; "" none
   double fts_time = 0;       ///< s; NaN when none
+  /// The FTS command link (campaigns with a link section; NaN / "" otherwise): the least margin
+  /// of the best command link over the flight and the margin when the destruct command was due
+  /// (dB), and what became of that command: none, received, lost.
+  double link_min_margin = NAN, link_margin_at_command = NAN;
+  double link_min_margin_in_view = NAN;  ///< dB: the least with a command transmitter in view
+  double link_seconds_out_of_view = 0;   ///< s with none in view
+  std::string fts_command;
 };
 
 /// One row of /strata: a (failure mode, flight phase) stratum of the probability model.
@@ -71,6 +79,10 @@ struct CampaignResults {
   std::vector<ImpactRow> impacts;
   std::vector<TrackSample> nominal;  ///< /nominal/vehicle; empty if not recorded
   std::vector<TrackSample> iip;      ///< /nominal/iip; empty if not recorded
+  /// The campaign's link section: its thresholds (dB above the receiver's), whether the destruct
+  /// needed the command received (and at what margin).
+  bool link = false, link_in_the_loop = false;
+  double link_nominal_margin_db = 12, link_worst_case_margin_db = 6, link_closes_at_db = 0;
 };
 
 }  // namespace fp::assessment

@@ -98,6 +98,11 @@ void classify(const CampaignResults& r, Assessment& a) {
     a.run_info[i].fts_rule = r.runs[i].fts_rule;
     a.run_info[i].fts_time = r.runs[i].fts_time;
     a.run_info[i].failure_time = r.runs[i].failure_time;
+    a.run_info[i].link_min_margin = r.runs[i].link_min_margin;
+    a.run_info[i].link_margin_at_command = r.runs[i].link_margin_at_command;
+    a.run_info[i].link_min_margin_in_view = r.runs[i].link_min_margin_in_view;
+    a.run_info[i].link_seconds_out_of_view = r.runs[i].link_seconds_out_of_view;
+    a.run_info[i].fts_command = r.runs[i].fts_command;
   }
 
   // Classes: numbered copies of elements merged when at least two share a base.

@@ -70,6 +70,9 @@ void build_individual_risk(Assessment& a);
 void build_crossings(Assessment& a);
 /// Which FTS rule ended the runs of each mode, and their Ec (fts.cpp; after build_casualty).
 void build_fts(Assessment& a);
+/// The FTS command link per stratum and mode, and the Ec of the runs whose command was lost
+/// (command_link.cpp).
+void build_command_link(const CampaignResults& results, Assessment& a);
 /// The vessel and aircraft hazard areas of the settings (hazard_areas.cpp; after build_grids).
 void build_hazard_areas(Assessment& a);
 

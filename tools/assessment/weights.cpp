@@ -35,7 +35,12 @@ void weigh_runs(const CampaignResults& r, Assessment& a) {
     all.runs = all.planned = r.runs.size();
     all.weight = a.run_weight;
     a.strata.push_back(all);
-    for (std::size_t i = 0; i < r.runs.size(); ++i) a.run_info[i] = {r.runs[i].run, 0, 0, -1, a.run_weight};
+    for (std::size_t i = 0; i < r.runs.size(); ++i) {
+      a.run_info[i] = RunInfo{};
+      a.run_info[i].run = r.runs[i].run;
+      a.run_info[i].stratum = 0;
+      a.run_info[i].weight = a.run_weight;
+    }
     if (r.probability_model.empty())
       a.notes.push_back("the results file has no run weights (it predates the probability model): every run weighs "
                         "probability_scale / N, the campaign's sampling mix read as per-flight probabilities");
@@ -80,7 +85,10 @@ void weigh_runs(const CampaignResults& r, Assessment& a) {
     const RunRow& run = r.runs[i];
     const bool ok = usable(run.end);
     const StratumInfo& st = a.strata[static_cast<std::size_t>(run.stratum)];
-    a.run_info[i] = {run.run, ok ? run.stratum : -1, 0, -1, ok ? st.weight : 0.0};
+    a.run_info[i] = RunInfo{};
+    a.run_info[i].run = run.run;
+    a.run_info[i].stratum = ok ? run.stratum : -1;
+    a.run_info[i].weight = ok ? st.weight : 0.0;
   }
   a.notes.push_back("stratified weights: each run weighs P(s) / n_s of its stratum (Pf = " + fmt("%.4g", r.pf) + ", " +
                     r.pf_source + ")");

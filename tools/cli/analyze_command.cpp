@@ -118,6 +118,17 @@ void print_summary(const assessment::Assessment& a, const std::string& out, doub
     std::printf(")\n");
     mode = u.mode;
   }
+  if (const auto& c = a.command_link) {
+    std::printf("  FTS command link (%s): %zu destruct commands lost, probability %.3g per flight",
+                c->in_the_loop ? "in the loop" : "observed", c->lost, c->lost_probability);
+    if (a.casualty) std::printf(", their smoothed Ec %.3g", c->lost_ec_smoothed);
+    std::printf("\n");
+    for (const auto& u : c->modes) {
+      if (u.commanded == 0 && u.lost == 0) continue;
+      std::printf("    %s: %zu due, %.0f %% received when due, %zu lost; held >= %.0f dB in %.0f %% of its runs\n",
+                  u.mode_name.c_str(), u.commanded, 100 * u.received_share, u.lost, c->closes_at_db, 100 * u.closed_share);
+    }
+  }
   for (std::size_t l = 0; l < a.crossings.size(); ++l) {
     const auto& line = s.destruct_lines[l];
     if (a.crossings[l].crossed)

@@ -19,6 +19,10 @@ inline scenarios::CampaignContext campaign_context(const config::CampaignSpec& s
   if (spec.probability) ctx.strata = scenarios::StrataPlan(*spec.probability, spec.failures, spec.sampling, spec.runs);
   ctx.fragments = spec.fragments;
   ctx.seed = spec.seed;
+  if (spec.link) {
+    ctx.links = spec.link->system;
+    ctx.command_link = spec.link->settings;
+  }
   return ctx;
 }
 

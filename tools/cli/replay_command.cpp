@@ -28,6 +28,7 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct Recorded {
   std::string campaign_yaml, mission_yaml, mission_path;
+  std::string link_yaml, link_path;  ///< a link section's config (empty: none)
   std::uint64_t runs = 0;  ///< the campaign's run count (after --runs): the strata depend on it
   /// Sequential sampling's blocks (/sampling/blocks): round, stratum and runs of each, in run order.
   std::vector<double> block_round, block_stratum, block_runs;
@@ -55,6 +56,10 @@ Recorded read_recorded(const std::string& path, std::uint64_t run) {
     r.campaign_yaml = output::read_string_attribute(spec, "campaign_yaml");
     r.mission_yaml = output::read_string_attribute(spec, "mission_yaml");
     r.mission_path = output::read_string_attribute(spec, "mission_path");
+    if (spec.attrExists("link_yaml")) {
+      r.link_yaml = output::read_string_attribute(spec, "link_yaml");
+      r.link_path = output::read_string_attribute(spec, "link_path");
+    }
     const H5::Group runs = f.openGroup("/runs");
     std::size_t n = 0, c = 0;
     const std::vector<double> ids = output::read_matrix(runs, "run", n, c);
@@ -169,7 +174,8 @@ int replay(const std::vector<std::string>& args) {
   if (!(interval > 0)) throw std::runtime_error("--sample-interval must be > 0");
   const Recorded rec = read_recorded(results, static_cast<std::uint64_t>(run));
   config::CampaignSpec spec =
-      config::recorded_campaign(rec.campaign_yaml, results + ":/spec/campaign_yaml", rec.mission_yaml, rec.mission_path);
+      config::recorded_campaign(rec.campaign_yaml, results + ":/spec/campaign_yaml", rec.mission_yaml, rec.mission_path,
+                                rec.link_yaml, rec.link_path);
   spec.runs = rec.runs;
   // A sequential campaign: its first round was the campaign's allocation, the further rounds
   // are added back block by block.

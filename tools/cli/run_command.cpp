@@ -186,16 +186,18 @@ int run(const std::vector<std::string>& args) {
   } else if (!analysis_config.empty() || vm->count("budget") || vm->count("round-runs")) {
     throw std::runtime_error("--analysis-config, --budget and --round-runs belong to --until-decided");
   }
-  check_output(out, {campaign, spec.mission_path, analysis_config});  // an input or a device is never replaced
+  check_output(out, {campaign, spec.mission_path, analysis_config, spec.link ? spec.link->path : ""});  // an input or a device is never replaced
   // Built (and refused, e.g. too few runs for its strata) before anything is written.
   scenarios::CampaignContext ctx = campaign_context(spec);
   const std::string journal_path = out + ".journal";
   // One writer per journal, for the whole process: taken before the journal is looked at.
   const scenarios::JournalLock lock(out + ".lock");
   // Sequential rounds depend on the analysis config, the budget and the round size as well.
-  const std::string identity = sequential ? doc.text + "\n--until-decided budget " + std::to_string(seq.budget) + " round " +
+  // A link section's config is part of the campaign (in the loop it changes the flights).
+  const std::string link_text = spec.link ? "\nlink config\n" + spec.link->text : "";
+  const std::string identity = link_text + (sequential ? doc.text + "\n--until-decided budget " + std::to_string(seq.budget) + " round " +
                                                 std::to_string(seq.round_runs) + " alpha 0.05\n" + seq.analysis_config
-                                          : doc.text;
+                                          : doc.text);
   const std::string key = campaign_key(identity, spec.mission_document.text, spec.runs, spec.seed, ro.shard, ro.shard_count);
   const scenarios::JournalScope scope{sequential ? seq.budget : spec.runs, ro.shard, ro.shard_count};
   std::set<std::uint64_t> done;
@@ -226,9 +228,26 @@ int run(const std::vector<std::string>& args) {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   scenarios::RunnerSummary summary;
-  output::CampaignHeader h{spec.name, doc.text, spec.mission_document.text, spec.mission_path,
-                           spec.seed, spec.runs, ro.shard, ro.shard_count, spec.dispersions.columns(), ctx.strata, {}, {}};
+  output::CampaignHeader h;
+  h.name = spec.name;
+  h.campaign_yaml = doc.text;
+  h.mission_yaml = spec.mission_document.text;
+  h.mission_path = spec.mission_path;
+  h.seed = spec.seed;
+  h.runs = spec.runs;
+  h.shard = ro.shard;
+  h.shard_count = ro.shard_count;
+  h.dispersed_columns = spec.dispersions.columns();
+  h.strata = ctx.strata;
   for (const auto& m : spec.failures.modes) h.mode_names.push_back(m.name);
+  if (spec.link) {
+    h.link_yaml = spec.link->text;
+    h.link_path = spec.link->path;
+    h.nominal_margin_db = spec.link->system->nominal_margin_db;
+    h.worst_case_margin_db = spec.link->system->worst_case_margin_db;
+    h.in_the_loop = spec.link->settings.in_the_loop;
+    h.closes_at_db = spec.link->settings.closes_at_db;
+  }
   {
     scenarios::JournalWriter journal(journal_path);
     auto report = [&](const scenarios::Progress& p) {

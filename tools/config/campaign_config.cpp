@@ -6,6 +6,7 @@
 
 #include "config/dispersion_config.hpp"
 #include "config/launch_config.hpp"
+#include "config/link_config.hpp"
 #include "config/probability_config.hpp"
 #include "config/sections.hpp"
 
@@ -109,8 +110,36 @@ scenarios::FailureMode read_mode(const MapReader& parent, YAML::Node n, const st
 namespace {
 
 /// The campaign in `root`; `base` reads its mission (from the file it names, or as recorded).
+/// Reads a link config: its text and its links (from the file it names, or as recorded).
+using LinkReader = std::function<std::pair<std::string, link::LinkSystem>(const std::string& path)>;
+
+CampaignLink read_link(MapReader& m, const std::string& dir, const LinkReader& read) {
+  CampaignLink c;
+  c.path = resolve_path(m.string("config"), dir);
+  auto [text, system] = read(c.path);
+  bool command_uplink = false;
+  for (const auto& l : system.links) command_uplink = command_uplink || (l.command && l.uplink);
+  if (!command_uplink) m.fail("config", c.path + " has no command link to the vehicle (role: command, to: vehicle)");
+  c.text = std::move(text);
+  c.system = std::make_shared<const link::LinkSystem>(std::move(system));
+  vehicle::CommandLinkSettings& s = c.settings;
+  s.sample_interval = m.number_or("sample_interval", 1.0, Range{1e-3, 1e3});
+  s.in_the_loop = m.boolean_or("in_the_loop", false);
+  if (s.in_the_loop) {
+    s.closes_at_db = m.number_or("closes_at_db", 0.0, Range::closed(-50, 50));
+    s.retry_window = m.number_or("retry_window", 0.0, Range::closed(0, 1e5));
+    s.retry_step = m.number_or("retry_step", 0.1, Range{1e-3, 1e3});
+  } else {
+    for (const char* k : {"closes_at_db", "retry_window", "retry_step"})
+      if (m.has(k)) m.fail(k, "belongs to the link in the loop (in_the_loop: true)");
+  }
+  m.finish();
+  return c;
+}
+
 CampaignSpec read_campaign(MapReader& root, const std::string& path, const std::string& dir,
-                           const std::function<AnySpec(const std::string& mission_path, Document*)>& base_mission) {
+                           const std::function<AnySpec(const std::string& mission_path, Document*)>& base_mission,
+                           const LinkReader& link_reader) {
   MapReader m = root.map("campaign");
   CampaignSpec c;
   c.name = m.string_or("name", std::filesystem::path(path).stem().string());
@@ -183,6 +212,7 @@ CampaignSpec read_campaign(MapReader& root, const std::string& path, const std::
     }
     r->finish();
   }
+  if (auto l = m.optional_map("link")) c.link = read_link(*l, dir, link_reader);
   bool breakup = false;
   for (const auto& mode : c.failures.modes) breakup = breakup || mode.kind == K::breakup;
   if (breakup) {
@@ -211,16 +241,29 @@ bool is_campaign_file(const std::string& path) {
 CampaignSpec load_campaign(const std::string& path, const std::vector<std::string>& overrides, Document* document) {
   const std::string dir = directory_of(path);
   MapReader root = open_document(read_text(path), path, dir, overrides, document);
-  return read_campaign(root, path, dir, [](const std::string& mission, Document* d) { return load_any(mission, {}, d); });
+  return read_campaign(
+      root, path, dir, [](const std::string& mission, Document* d) { return load_any(mission, {}, d); },
+      [](const std::string& link_path) {
+        std::string text = read_text(link_path);
+        link::LinkSystem system = parse_link_config(text, link_path, directory_of(link_path));
+        return std::pair{std::move(text), std::move(system)};
+      });
 }
 
 CampaignSpec recorded_campaign(const std::string& campaign_text, const std::string& label,
-                               const std::string& mission_text, const std::string& mission_path) {
+                               const std::string& mission_text, const std::string& mission_path,
+                               const std::string& link_text, const std::string& link_path) {
   MapReader root = open_document(campaign_text, label, ".", {}, nullptr);
-  return read_campaign(root, label, ".", [&](const std::string&, Document* d) -> AnySpec {
-    vehicle::LaunchSpec spec = parse_launch(mission_text, mission_path, directory_of(mission_path), {}, d);
-    return spec;
-  });
+  return read_campaign(
+      root, label, ".",
+      [&](const std::string&, Document* d) -> AnySpec {
+        vehicle::LaunchSpec spec = parse_launch(mission_text, mission_path, directory_of(mission_path), {}, d);
+        return spec;
+      },
+      [&](const std::string&) {
+        if (link_text.empty()) throw std::runtime_error(label + ": the campaign has a link section but no recorded link config");
+        return std::pair{link_text, parse_link_config(link_text, link_path, directory_of(link_path))};
+      });
 }
 
 }  // namespace fp::config

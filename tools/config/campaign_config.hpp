@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "config/mission_config.hpp"
+#include "link/link_system.hpp"
+#include "vehicle/command_link.hpp"
 #include "scenarios/failure_model.hpp"
 #include "scenarios/fragments.hpp"
 #include "scenarios/run_dispersions.hpp"
@@ -30,6 +32,14 @@ struct RecordSpec {
       if (r == run) return true;
     return false;
   }
+};
+
+/// The range's links a campaign evaluates along every run (section `link`).
+struct CampaignLink {
+  std::string path;  ///< the link config (footprint link's)
+  std::string text;  ///< its text, recorded with the results
+  std::shared_ptr<const link::LinkSystem> system;
+  vehicle::CommandLinkSettings settings;  ///< its `links` unset (the context sets it)
 };
 
 struct CampaignSpec {
@@ -58,6 +68,7 @@ struct CampaignSpec {
   std::vector<scenarios::FragmentClass> fragments;
   scenarios::DispersionSet dispersions;
   RecordSpec record;
+  std::optional<CampaignLink> link;
 };
 
 /// Whether the YAML file at `path` is a campaign (a top-level `campaign` map); false for a file
@@ -69,7 +80,10 @@ CampaignSpec load_campaign(const std::string& path, const std::vector<std::strin
 
 /// A campaign as recorded in a results file: its text (after --set) and its base mission's text
 /// and path (for relative paths inside it, e.g. a gravity file), whatever the files say now.
+/// A recorded `link` section's config is read from `link_text` (its path `link_path` resolving
+/// the antenna patterns it names).
 CampaignSpec recorded_campaign(const std::string& campaign_text, const std::string& label,
-                               const std::string& mission_text, const std::string& mission_path);
+                               const std::string& mission_text, const std::string& mission_path,
+                               const std::string& link_text = {}, const std::string& link_path = {});
 
 }  // namespace fp::config

@@ -404,6 +404,54 @@ void write_fts(H5::H5File& f, const Assessment& a) {
   vec(g, "ec_smoothed", col(a.fts, [](const U& u) { return u.ec_smoothed; }), "1", "their smoothed Ec per flight");
 }
 
+/// The FTS command link per stratum and per mode, and the runs whose command was lost.
+void write_command_link_rows(H5::Group g, const std::vector<assessment::CommandLinkUse>& rows) {
+  using U = assessment::CommandLinkUse;
+  write_strings(g, "label", scol(rows, [](const U& u) { return u.label; }), "stratum label (MODE@PHASE) or failure mode");
+  write_strings(g, "mode", scol(rows, [](const U& u) { return u.mode_name; }), "failure mode");
+  write_strings(g, "phase", scol(rows, [](const U& u) { return u.phase_name; }), "flight phase; all: the mode's phases together");
+  vec(g, "runs", col(rows, [](const U& u) { return double(u.runs); }), "1", "usable runs");
+  vec(g, "probability", col(rows, [](const U& u) { return u.probability; }), "1", "their weights' sum, per flight");
+  vec(g, "closed_share", col(rows, [](const U& u) { return u.closed_share; }), "1",
+      "weighted share of runs whose command margin never fell below closes_at_db until the destruct or the flight's end");
+  vec(g, "worst_case_share", col(rows, [](const U& u) { return u.worst_case_share; }), "1",
+      "the same at the worst-case threshold");
+  vec(g, "nominal_share", col(rows, [](const U& u) { return u.nominal_share; }), "1", "the same at the nominal threshold");
+  vec(g, "commanded", col(rows, [](const U& u) { return double(u.commanded); }), "1", "runs whose destruct command fell due");
+  vec(g, "received_share", col(rows, [](const U& u) { return u.received_share; }), "1",
+      "of those (weighted), the share with the margin at the command >= closes_at_db (NaN: none commanded)");
+  vec(g, "lost", col(rows, [](const U& u) { return double(u.lost); }), "1",
+      "runs whose command was lost (the link in the loop: they flew on unterminated)");
+  vec(g, "lost_probability", col(rows, [](const U& u) { return u.lost_probability; }), "1", "their probability per flight");
+  vec(g, "lost_ec", col(rows, [](const U& u) { return u.lost_ec; }), "1", "their raw Ec per flight (0 without a population)");
+  vec(g, "lost_ec_smoothed", col(rows, [](const U& u) { return u.lost_ec_smoothed; }), "1", "their smoothed Ec per flight");
+  vec(g, "out_of_view_share", col(rows, [](const U& u) { return u.out_of_view_share; }), "1",
+      "weighted share of runs out of every command transmitter's view at some sample");
+  vec(g, "worst_run", col(rows, [](const U& u) { return double(u.worst_run); }), "1",
+      "the run with the least margin while a command transmitter saw it (the deepest dropout of the antennas, "
+      "attitude and plume)");
+  vec(g, "worst_margin", col(rows, [](const U& u) { return u.worst_margin; }), "dB", "that margin (NaN: no run in view)");
+}
+
+void write_command_link(H5::H5File& f, const Assessment& a) {
+  const assessment::CommandLinkResult& r = *a.command_link;
+  H5::Group g = group(f, "/command_link", a);
+  write_attribute(g, "description",
+                  std::string("the FTS command link along the campaign's runs (the best command link's margin from "
+                              "liftoff until the destruct or the end of the vehicle's flight), per stratum and per mode"));
+  write_attribute(g, "in_the_loop", r.in_the_loop ? 1.0 : 0.0);
+  write_attribute(g, "nominal_margin_db", r.nominal_margin_db);
+  write_attribute(g, "worst_case_margin_db", r.worst_case_margin_db);
+  write_attribute(g, "closes_at_db", r.closes_at_db);
+  write_attribute(g, "lost", double(r.lost));
+  write_attribute(g, "lost_probability", r.lost_probability);
+  write_attribute(g, "lost_ec", r.lost_ec);
+  write_attribute(g, "lost_ec_smoothed", r.lost_ec_smoothed);
+  write_attribute(g, "lost_ec_share", r.lost_ec_share);
+  write_command_link_rows(g.createGroup("strata"), r.strata);
+  write_command_link_rows(g.createGroup("modes"), r.modes);
+}
+
 void write_analysis_tables(H5::H5File& f, const Assessment& a) {
   H5::Group c = group(f, "/classes", a);
   write_strings(c, "name", scol(a.classes, [](const auto& x) { return x.name; }), "body class");
@@ -430,6 +478,7 @@ void write_analysis_tables(H5::H5File& f, const Assessment& a) {
   if (!a.settings.destruct_lines.empty()) write_lines(f, a);
   write_tracks(f, a);
   if (!a.fts.empty()) write_fts(f, a);
+  if (a.command_link) write_command_link(f, a);
   if (!a.hazard_areas.empty()) write_hazard_areas(f, a);
 }
 

@@ -153,6 +153,15 @@ void write_campaign(const std::string& path, const CampaignHeader& h, std::size_
     write_attribute(spec, "campaign_yaml", h.campaign_yaml);
     write_attribute(spec, "mission_yaml", h.mission_yaml);
     write_attribute(spec, "mission_path", h.mission_path);
+    const bool link = !h.link_yaml.empty();
+    if (link) {
+      write_attribute(spec, "link_yaml", h.link_yaml);
+      write_attribute(spec, "link_path", h.link_path);
+      write_attribute(spec, "link_nominal_margin_db", h.nominal_margin_db);
+      write_attribute(spec, "link_worst_case_margin_db", h.worst_case_margin_db);
+      write_attribute(spec, "link_in_the_loop", h.in_the_loop ? 1.0 : 0.0);
+      write_attribute(spec, "link_closes_at_db", h.closes_at_db);
+    }
 
     // /runs in blocks of 1 024 rows: its rows are wide (~30 numbers, 5 strings), so an 8 192-row
     // buffer is ~7 MB more at 10 000 runs than at 1 000 (the campaign's peak memory grew by that).
@@ -184,6 +193,31 @@ void write_campaign(const std::string& path, const CampaignHeader& h, std::size_
                                            "CRC-32C of the run's journal record this row was written from");
     const std::size_t weight = runs.numeric(
         "weight", 1, "1", "probability per flight the run stands for: P(stratum) / runs of the stratum (1 / runs without a probability model)");
+    // The FTS command link (campaigns with a link section): the best command link's margin.
+    std::size_t l_min = 0, l_min_t = 0, l_nom = 0, l_worst = 0, l_s_nom = 0, l_s_worst = 0, l_cmd = 0, l_outcome = 0,
+                l_cmd_t = 0, l_view = 0, l_view_t = 0, l_out = 0;
+    if (link) {
+      l_min = runs.numeric("link_min_margin", 1, "dB",
+                           "least margin of the best FTS command link over the vehicle's flight (to impact, orbit, "
+                           "breakup or the destruct; -inf: no command transmitter in view at some sample)");
+      l_min_t = runs.numeric("link_min_margin_time", 1, "s", "when the least margin was sampled");
+      l_nom = runs.numeric("link_first_below_nominal", 1, "s",
+                           "first sample with the command margin below the nominal threshold (NaN: never)");
+      l_worst = runs.numeric("link_first_below_worst", 1, "s",
+                             "first sample with the command margin below the worst-case threshold (NaN: never)");
+      l_s_nom = runs.numeric("link_seconds_below_nominal", 1, "s", "time below the nominal threshold (samples x interval)");
+      l_s_worst = runs.numeric("link_seconds_below_worst", 1, "s", "time below the worst-case threshold (samples x interval)");
+      l_cmd = runs.numeric("link_margin_at_command", 1, "dB",
+                           "command margin when the destruct command was first due (NaN: no command was due)");
+      l_outcome = runs.text("fts_command", "none (no rule fired, or the flight ended first), received (the vehicle destroyed), "
+                                           "lost (the link did not close within the retry window: the vehicle flew on)");
+      l_cmd_t = runs.numeric("fts_command_time", 1, "s", "when the destruct command was received (NaN: it was not)");
+      l_view = runs.numeric("link_min_margin_in_view", 1, "dB",
+                            "least margin over the samples with a command transmitter in view (the antennas, attitude and "
+                            "plume; NaN: never in view)");
+      l_view_t = runs.numeric("link_min_margin_in_view_time", 1, "s", "when it was sampled");
+      l_out = runs.numeric("link_seconds_out_of_view", 1, "s", "time with no command transmitter in view (samples x interval)");
+    }
     const std::size_t k = h.dispersed_columns.size();
     const std::size_t dispersed =
         k == 0 ? 0
@@ -195,6 +229,7 @@ void write_campaign(const std::string& path, const CampaignHeader& h, std::size_
       H5::Group g = f.openGroup("/runs");
       write_strings(g, "dispersed_columns", h.dispersed_columns, "names of the columns of dispersed");
     }
+
     H5Table impacts(f.createGroup("/impacts"));
     const std::size_t irun = impacts.numeric("run", 1, "1", "run id");
     const std::size_t ibody = impacts.text("body", "vehicle, element (a jettisoned stage) or fragment");
@@ -235,6 +270,23 @@ void write_campaign(const std::string& path, const CampaignHeader& h, std::size_
       runs.put(orbit, r.orbit[2] * kDeg);
       runs.put(fts_rule, r.fts_rule);
       runs.put(fts_time, r.fts_time);
+      if (link) {
+        if (!r.command_link)
+          throw std::runtime_error("run " + std::to_string(r.run) + " has no command link record, the campaign a link section");
+        const link::CommandLinkRecord& c = *r.command_link;
+        runs.put(l_min, c.min_margin_db);
+        runs.put(l_min_t, c.min_margin_time);
+        runs.put(l_nom, c.first_below_nominal);
+        runs.put(l_worst, c.first_below_worst);
+        runs.put(l_s_nom, c.seconds_below_nominal);
+        runs.put(l_s_worst, c.seconds_below_worst);
+        runs.put(l_cmd, c.margin_at_command_db);
+        runs.put(l_outcome, std::string(link::to_string(c.command)));
+        runs.put(l_cmd_t, c.command_time);
+        runs.put(l_view, c.min_in_view_margin_db);
+        runs.put(l_view_t, c.min_in_view_time);
+        runs.put(l_out, c.seconds_out_of_view);
+      }
       // Recomputed from the parsed record, not passed along: equal to the journal's only if the
       // text round trip is exact, which merge and replay then rely on.
       runs.put(check, static_cast<double>(scenarios::journal_check(r)));

@@ -6,14 +6,21 @@
 ///   /            also probability_model ("stratified": run weights P(s) / n_s of the campaign's
 ///                probability model; "sampling_share": every run 1 / runs, the modes' weights
 ///                read as probabilities), pf, pf_source
-///   /spec        attributes campaign_yaml, mission_yaml (the base mission), mission_path
+///   /spec        attributes campaign_yaml, mission_yaml (the base mission), mission_path; with
+///                a link section, link_yaml and link_path (its link config), link_nominal_margin_db
+///                and link_worst_case_margin_db (its thresholds), link_in_the_loop (1: the destruct
+///                needed the command received) and link_closes_at_db (the margin receiving it)
 ///   /strata      (stratified only) label, mode, mode_name, phase, phase_name, start, end,
 ///                probability, hazard_rate, first_run, runs, weight; /strata/phases: name,
 ///                start, end, probability, cumulative, hazard_rate
 ///   /runs        run, mode, mode_name, failure_kind, failure_time, thrust_fraction,
 ///                hardover_azimuth, rate_impulse, status, end, reason, steps, rhs_evaluations,
 ///                wall_time, journal_check (CRC-32C of the journal record), stratum, weight; dispersed (runs x columns) and dispersed_columns if the campaign
-///                disperses anything
+///                disperses anything; with a link section the command link's link_min_margin,
+///                link_min_margin_time, link_first_below_nominal, link_first_below_worst,
+///                link_seconds_below_nominal, link_seconds_below_worst, link_margin_at_command,
+///                fts_command, fts_command_time, link_min_margin_in_view,
+///                link_min_margin_in_view_time, link_seconds_out_of_view
 ///   /impacts     run, body, body_id, body_name, time, latitude, longitude, position_g, speed,
 ///                flight_path_angle, mass, kinetic_energy, ballistic_coefficient, area
 ///   /sampling    (sequential sampling only) attributes alpha, budget, round_runs, stopped,
@@ -64,6 +71,10 @@ struct CampaignHeader {
   scenarios::StrataPlan strata;                ///< empty: sampling-share weights
   std::vector<std::string> mode_names;         ///< of the failure model, for /strata
   SequentialRecord sequential;                 ///< written as /sampling when it has looks
+  std::string link_yaml, link_path;  ///< the link section's config (empty: none)
+  double nominal_margin_db = 12, worst_case_margin_db = 6;  ///< its thresholds
+  bool in_the_loop = false;  ///< the destruct needed the command received ...
+  double closes_at_db = 0;   ///< ... at this margin
 };
 
 /// Calls its argument with every record to write, in run order.

@@ -207,8 +207,10 @@ MergeSummary merge_campaigns(const std::string& out, const std::vector<std::stri
       if (root0.attrExists("pf")) write_attribute(root, "pf", read_number_attribute(root0, "pf"));
       if (first.nameExists("strata")) copy_object(root0, "strata", root);
       H5::Group spec = f.createGroup("/spec");
-      for (const char* a : {"campaign_yaml", "mission_yaml", "mission_path"})
-        write_attribute(spec, a, read_string_attribute(spec0, a));
+      for (const char* a : {"campaign_yaml", "mission_yaml", "mission_path", "link_yaml", "link_path"})
+        if (spec0.attrExists(a)) write_attribute(spec, a, read_string_attribute(spec0, a));
+      for (const char* a : {"link_nominal_margin_db", "link_worst_case_margin_db", "link_in_the_loop", "link_closes_at_db"})
+        if (spec0.attrExists(a)) write_attribute(spec, a, read_number_attribute(spec0, a));
     }
     std::vector<std::pair<std::string, std::string>> files;
     for (const Shard& s : shards) files.emplace_back(s.path, s.path);

@@ -122,12 +122,38 @@ assessment::CampaignResults read_campaign_results(const std::string& path) {
     const bool fts = runs.nameExists("fts_rule") && runs.nameExists("fts_time");  // files before the FTS rules: none
     const auto fts_rule = fts ? read_string_rows(runs, "fts_rule", n) : std::vector<std::string>(n);
     const auto fts_time = fts ? read_rows(runs, "fts_time", n) : std::vector<double>(n, std::nan(""));
-    for (std::size_t i = 0; i < n; ++i)
-      r.runs.push_back({static_cast<std::uint64_t>(id[i]),  // checked by check_results_file
-                        static_cast<int>(whole_number(mode[i], 1u << 20, "/runs/mode[" + std::to_string(i) + "]")),
-                        mode_name[i], kind[i], ftime[i], end[i],
-                        stratum[i] == -1.0 ? -1 : static_cast<int>(whole_number(stratum[i], 1u << 30, "/runs/stratum[" + std::to_string(i) + "]")),
-                        weight[i], fts_rule[i], fts_time[i]});
+    for (std::size_t i = 0; i < n; ++i) {
+      assessment::RunRow& row = r.runs.emplace_back();
+      row.run = static_cast<std::uint64_t>(id[i]);  // checked by check_results_file
+      row.mode = static_cast<int>(whole_number(mode[i], 1u << 20, "/runs/mode[" + std::to_string(i) + "]"));
+      row.mode_name = mode_name[i];
+      row.failure_kind = kind[i];
+      row.failure_time = ftime[i];
+      row.end = end[i];
+      row.stratum = stratum[i] == -1.0 ? -1
+                                       : static_cast<int>(whole_number(stratum[i], 1u << 30, "/runs/stratum[" + std::to_string(i) + "]"));
+      row.weight = weight[i];
+      row.fts_rule = fts_rule[i];
+      row.fts_time = fts_time[i];
+    }
+    r.link = spec.attrExists("link_yaml") && runs.nameExists("link_min_margin");
+    if (r.link) {
+      const auto lmin = read_rows(runs, "link_min_margin", n), lcmd = read_rows(runs, "link_margin_at_command", n);
+      const auto outcome = read_string_rows(runs, "fts_command", n);
+      const auto in_view = read_rows(runs, "link_min_margin_in_view", n);
+      const auto out_of_view = read_rows(runs, "link_seconds_out_of_view", n);
+      for (std::size_t i = 0; i < n; ++i) {
+        r.runs[i].link_min_margin = lmin[i];
+        r.runs[i].link_margin_at_command = lcmd[i];
+        r.runs[i].fts_command = outcome[i];
+        r.runs[i].link_min_margin_in_view = in_view[i];
+        r.runs[i].link_seconds_out_of_view = out_of_view[i];
+      }
+      r.link_nominal_margin_db = read_number_attribute(spec, "link_nominal_margin_db");
+      r.link_worst_case_margin_db = read_number_attribute(spec, "link_worst_case_margin_db");
+      r.link_in_the_loop = read_number_attribute(spec, "link_in_the_loop") != 0;
+      r.link_closes_at_db = read_number_attribute(spec, "link_closes_at_db");
+    }
     if (root.attrExists("probability_model")) r.probability_model = read_string_attribute(root, "probability_model");
     if (r.probability_model == "stratified") {
       r.pf = read_number_attribute(root, "pf");

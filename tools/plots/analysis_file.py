@@ -40,6 +40,7 @@ class Analysis:
     iip: dict = field(default_factory=dict)
     destruct_lines: dict = field(default_factory=dict)
     fts: dict = field(default_factory=dict)
+    command_link: dict = field(default_factory=dict)
     hazard_areas: dict = field(default_factory=dict)
     nominal: dict = field(default_factory=dict)
     grids: dict = field(default_factory=dict)
@@ -188,6 +189,14 @@ def read_analysis(path: str) -> Analysis:
                 a.hazard_areas[name].update({k: float(attr(g, k)) for k in ("size", "threshold")})
                 a.hazard_areas[name]["rectangles"] = _table(g, ("south", "north", "west", "east"))
         a.fts = _table(f.get("fts"), ("runs", "probability", "share", "mean_delay", "ec", "ec_smoothed"), ("mode", "rule"))
+        g = f.get("command_link")
+        if g is not None:
+            cols = ("runs", "probability", "closed_share", "worst_case_share", "nominal_share", "commanded",
+                    "received_share", "lost", "lost_probability", "lost_ec", "lost_ec_smoothed", "out_of_view_share",
+                    "worst_run", "worst_margin")
+            a.command_link = {"attrs": {k: attr(g, k) for k in g.attrs.keys()},
+                              "strata": _table(g.get("strata"), cols, ("label", "mode", "phase")),
+                              "modes": _table(g.get("modes"), cols, ("label", "mode", "phase"))}
         a.destruct_lines = _table(f.get("destruct_lines"), ("vertex_offset", "vertices", "crossed", "crossing_time",
                                                              "crossing_latitude", "crossing_longitude"),
                                   ("name", "label"))

@@ -58,7 +58,7 @@ def read_link(path: str) -> dict:
     return out
 
 
-def link_margin_plot(links, out) -> Plot | None:
+def link_margin_plot(links, out, title="The FTS command link's margin along the flights") -> Plot | None:
     data = [l if isinstance(l, dict) else read_link(l) for l in links]
     flights = [(Path(d["path"]).stem, name, fl) for d in data for name, fl in d["flights"].items()]
     if not flights:
@@ -75,7 +75,7 @@ def link_margin_plot(links, out) -> Plot | None:
     ax.set_ylabel("best FTS command margin (dB)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2, loc="upper right")
-    return Plot(save(fig, out), "The FTS command link's margin along the flights",
+    return Plot(save(fig, out), title,
                 f"Per flight the best margin over its command links (footprint link, from the recorded position and "
                 f"attitude); a gap is a time when no command station or relay sees the vehicle. {len(flights)} flights "
                 f"from {', '.join(Path(d['path']).name for d in data)}.")

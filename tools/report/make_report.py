@@ -958,6 +958,61 @@ def link_section(links) -> str:
     return "\n".join(out)
 
 
+def command_link_section(a: Analysis) -> str:
+    """The FTS command link in every run of the campaign (/command_link of the analysis): per failure
+    mode and per stratum, the weighted share of runs whose best command margin held until the
+    destruct or the end of the flight, how many destructs fell due and were received, and the
+    runs whose command was lost with their Ec."""
+    c = a.command_link if a is not None else None
+    if not c or "label" not in c.get("modes", {}):
+        return ""
+    at = c["attrs"]
+    nominal, worst, closes = (float(at.get(k, d)) for k, d in
+                              (("nominal_margin_db", 12), ("worst_case_margin_db", 6), ("closes_at_db", 0)))
+    loop = float(at.get("in_the_loop", 0)) == 1
+    lost, lost_ec, share = float(at.get("lost", 0)), float(at.get("lost_ec_smoothed", 0)), float(at.get("lost_ec_share", np.nan))
+    out = ["<p>The campaign's <code>link</code> section evaluates the command uplinks along every run as it flies "
+           f"(the best command link's margin on a fixed grid, from liftoff until the destruct or the vehicle's end). "
+           + ("<b>The link is in the loop</b>: a destruct takes effect only if the vehicle receives the command "
+              f"(margin &ge; {fnum(closes)} dB) when it is due or within the retry window; otherwise the vehicle flies on "
+              "unterminated and its debris falls where that flight takes it."
+              if loop else "The link is observed only: every destruct takes effect as the rules command it.")
+           + "</p>"]
+    if loop:
+        out.append(f"<p><b>{fint(lost)}</b> runs could not be terminated (command lost), probability "
+                   f"{fnum(float(at.get('lost_probability', 0)))} per flight; their E<sub>c</sub> "
+                   f"{fnum(lost_ec) if a.casualty else '&ndash;'} (smoothed)"
+                   + (f", {pct(share)} of the raw total" if math.isfinite(share) else "") + ".</p>")
+    def rows_of(t):
+        rows, classes = [], []
+        for i, label in enumerate(t["label"]):
+            rs = t["received_share"][i]
+            rows.append([E(label), fint(t["runs"][i]), fnum(t["probability"][i]), pct(t["closed_share"][i]),
+                         pct(t["worst_case_share"][i]), pct(t["nominal_share"][i]), fint(t["commanded"][i]),
+                         pct(rs) if math.isfinite(rs) else "&ndash;", fint(t["lost"][i]),
+                         fnum(t["lost_ec_smoothed"][i]) if a.casualty else "&ndash;",
+                         pct(t["out_of_view_share"][i]),
+                         f"{fint(t['worst_run'][i])} ({fnum(t['worst_margin'][i])} dB)" if math.isfinite(t["worst_margin"][i])
+                         else "&ndash;"])
+            classes.append("exceeds" if t["lost"][i] > 0 else "")
+        return rows, classes
+    head = ["", "runs", "probability per flight", f"held &ge; {fnum(closes)} dB", f"&ge; {fnum(worst)} dB",
+            f"&ge; {fnum(nominal)} dB", "destructs due", "received when due", "lost", "E<sub>c</sub> of the lost (smoothed)",
+            "out of every view at some time", "deepest dropout in view: run (dB)"]
+    rows, classes = rows_of(c["modes"])
+    out.append(table(["failure mode"] + head[1:], rows, numeric_from=1, row_classes=classes,
+                     caption="Per failure mode over its phases, shares weighted by the probability model. Held: the best "
+                     "command margin never fell below the threshold until the destruct or the end of the vehicle's "
+                     "flight (a time out of every command station's view counts as below). The deepest dropout: "
+                     "the run with the least margin while a command station saw it (the antennas' nulls, the attitude, "
+                     "the plume), the station coverage apart; the main job re-flies it. Highlighted: a mode with runs "
+                     "whose command was lost."))
+    rows, classes = rows_of(c["strata"])
+    out.append("<details><summary>Per stratum (failure mode and phase)</summary><div class=\"scroll\">"
+               + table(["stratum"] + head[1:], rows, numeric_from=1, row_classes=classes) + "</div></details>")
+    return "\n".join(out)
+
+
 def destruct_section(a: Analysis) -> str:
     d = a.destruct_lines
     if not d or "crossed" not in d:
@@ -1048,6 +1103,17 @@ def summary_cards(a: Analysis | None) -> list[tuple[str, str, str]]:
                           "P<sub>f</sub>: none", "wide warn"))
     else:
         cards.append(("P<sub>f</sub> and weighting", f'none<div class="src">{PREDATES}</div>', ""))
+    cl = a.command_link
+    if cl and "label" in cl.get("modes", {}):
+        at = cl["attrs"]
+        m = cl["modes"]
+        due, lost = float(np.sum(m["commanded"])), float(at.get("lost", 0))
+        loop = float(at.get("in_the_loop", 0)) == 1
+        value = (f"{fint(lost)} of {fint(due)} destruct commands lost" if loop else
+                 f"{fint(due)} destruct commands due (link observed, not in the loop)")
+        if loop and lost > 0 and a.casualty:
+            value += f'<div class="src">E<sub>c</sub> of those runs {fnum(float(at.get("lost_ec_smoothed", 0)))}</div>'
+        cards.append(('FTS command link <a href="#link">(link section)</a>', value, "warn" if lost > 0 else "ok"))
     return cards
 
 
@@ -1242,14 +1308,25 @@ def build(args) -> Path:
     page.fig(plot)
 
     # --- link margin
-    if args.link:
+    if args.link or (a is not None and a.command_link):
         page.h2("link", "Can the range command the FTS? Link margin along the flights")
+        page.add(command_link_section(a))
+    if args.link:
         try:
             links = [read_link(path) for path in args.link]
         except Exception as e:  # noqa: BLE001
             raise SystemExit(f"make_report: a --link file is not readable ({type(e).__name__}: {e})")
         page.add(link_section(links))
-        page.fig(page.attempt("the link margin", link_margin_plot, links, figs / "link_margin.png"))
+        # Files of one flight (a simulate or replay: the nominal, the worst run of each mode) together,
+        # labelled; files of many (a campaign's recorded runs) in a figure of their own.
+        single = [l for l in links if len(l["flights"]) == 1]
+        many = [l for l in links if len(l["flights"]) > 1]
+        if single:
+            page.fig(page.attempt("the link margin", link_margin_plot, single, figs / "link_margin.png",
+                                  "The FTS command link's margin: the flights of one file each (the nominal, re-flown runs)"))
+        if many:
+            page.fig(page.attempt("the link margin of the recorded runs", link_margin_plot, many,
+                                  figs / "link_margin_recorded.png", "The FTS command link's margin along the recorded runs"))
         page.fig(page.attempt("the antennas over the sphere", sphere_map_plot, links, figs / "link_sphere.png"))
 
     # --- thesis
