@@ -53,7 +53,7 @@ rm -rf "$out/report"
 "$fp" report "$out/campaign-delta2-failures.h5" --out "$out/report" --analysis "$out/analysis.h5" \
   --link "$out/link-delta2-guided.h5" "${worst[@]}" --link "$out/link-campaign.h5"
 "$fp" export "$out/analysis.h5" --kml "$out/footprint.kml" --geojson "$out/footprint.geojson" \
-  --csv "$out/impacts.csv"
+  --csv "$out/impacts.csv" --link-config "$root/configs/link-delta2.yaml"   # with the range's stations and coverage
 echo
 echo "results in $out:"
 echo "  report/index.html                 the footprint report (open it in a browser)"

@@ -17,7 +17,7 @@ namespace fp::link {
 
 /// What became of the destruct command of a flight.
 enum class CommandOutcome {
-  none = 0,      ///< no rule fired, or the flight ended before the command was due
+  none = 0,      ///< no rule fired, or the flight ended first (before the command was due or while it was retried)
   received = 1,  ///< sent when due (or retried within the window) and received: the vehicle destroyed
   lost = 2,      ///< the link did not close when due nor within the retry window: the vehicle flew on
 };

@@ -115,3 +115,37 @@ TEST_CASE("CSV: a header and one row per impact", "[export]") {
   CHECK(lines[1].rfind("0,strap_on,nominal,untimed,,100,0.125,28.5200000,-80.0300000,1000000,", 0) == 0);
   CHECK(lines[3].rfind("1,\"Rocket \"\"A&B\"\" <1>, 2\",cutoff,\"[0, 60) s\",10,300,0.125,28.6200000,-79.0300000,", 0) == 0);
 }
+
+TEST_CASE("range layers: stations, their coverage rings per height, relays", "[export]") {
+  const auto a = test::tiny_assessment();
+  link::LinkSystem links;
+  links.stations.push_back(link::GroundStation::at("cape", {28.48 * std::numbers::pi / 180, -80.57 * std::numbers::pi / 180, 10},
+                                                   links.shape, 2 * std::numbers::pi / 180));
+  links.relays.push_back({"tdrs_41w", -41 * std::numbers::pi / 180});
+  const exports::RangeLayers range{&links, {100e3, 200e3}};
+  const auto fs = exports::detail::features(a, range);
+  std::vector<std::string> layers;
+  for (const auto& f : fs)
+    if (layers.empty() || layers.back() != f.layer) layers.push_back(f.layer);
+  REQUIRE(layers.size() >= 3);
+  CHECK(std::vector<std::string>(layers.end() - 3, layers.end()) ==
+        std::vector<std::string>{"stations", "station_coverage", "relays"});
+  double previous = 0;
+  for (const auto& f : fs) {
+    if (f.layer == "stations") CHECK(f.point.latitude == Approx(28.48 * std::numbers::pi / 180).margin(1e-12));
+    if (f.layer == "relays") CHECK(f.point.longitude == Approx(-41 * std::numbers::pi / 180).margin(1e-9));
+    if (f.layer != "station_coverage") continue;
+    REQUIRE(f.lines.size() == 1);
+    const auto& ring = f.lines[0];
+    CHECK(ring.front().latitude == ring.back().latitude);  // closed
+    // The higher the vehicle, the farther the station sees it: the ring's northernmost point.
+    double north = -1;
+    for (const auto& p : ring) north = std::max(north, p.latitude);
+    CHECK(north > previous);
+    previous = north;
+  }
+  std::ostringstream kml;
+  exports::write_kml(kml, a, range);
+  CHECK(kml.str().find("<Folder><name>station_coverage</name>") != std::string::npos);
+  CHECK(kml.str().find("cape: a vehicle at 100 km") != std::string::npos);
+}

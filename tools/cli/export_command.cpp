@@ -4,10 +4,12 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <optional>
 
 #include "cli/safe_output.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "config/link_config.hpp"
 #include "export/exports.hpp"
 #include "output/analysis_file.hpp"
 
@@ -16,26 +18,43 @@ namespace po = boost::program_options;
 namespace fp::cli {
 
 int export_files(const std::vector<std::string>& args) {
-  std::string analysis, kml, geojson, csv;
+  std::string analysis, kml, geojson, csv, link_config;
+  std::vector<double> heights_km;
   po::options_description opts(
       "usage: footprint export ANALYSIS.h5 [--kml OUT.kml] [--geojson OUT.geojson] [--csv OUT.csv]\n"
+      "                        [--link-config LINK.yaml [--coverage-height-km H ...]]\n"
       "Map layers of an analysis (footprint analyze): impact points (KML: shape by class, colour by\n"
       "failure time), ellipses and containment contours as polygons, ship hazard contours, the IIP\n"
       "trace, the nominal ground track, destruct lines and crossings, the launch site, risk points;\n"
-      "the CSV has one row per impact.\n\noptions");
+      "with a link config the range's stations, their coverage rings (where each sees a vehicle at\n"
+      "the given heights above its elevation mask) and the relays. The CSV has one row per impact.\n\noptions");
   opts.add_options()("help,h", "show this help")("kml", po::value<std::string>(&kml), "KML 2.2 file (Google Earth)")(
       "geojson", po::value<std::string>(&geojson), "GeoJSON file (RFC 7946)")("csv", po::value<std::string>(&csv),
-                                                                              "CSV of the impacts");
+                                                                              "CSV of the impacts")(
+      "link-config", po::value<std::string>(&link_config), "a link config (footprint link): its stations and relays")(
+      "coverage-height-km", po::value<std::vector<double>>(&heights_km)->multitoken(),
+      "vehicle heights of the coverage rings, km (default 100 200)");
   const auto vm = parse_command(args, opts, {{"analysis", po::value<std::string>(&analysis)}});
   if (!vm) return 0;
   if (analysis.empty()) throw std::runtime_error("expected ANALYSIS.h5 (see footprint export --help)");
   if (kml.empty() && geojson.empty() && csv.empty()) throw std::runtime_error("nothing to do: give --kml, --geojson or --csv");
   for (const std::string* path : {&kml, &geojson, &csv})
-    if (!path->empty()) check_output(*path, {analysis});  // before any is written
+    if (!path->empty()) check_output(*path, {analysis, link_config});  // before any is written
+  if (link_config.empty() && !heights_km.empty()) throw std::runtime_error("--coverage-height-km belongs to --link-config");
+  if (heights_km.empty()) heights_km = {100, 200};
+  for (double h : heights_km)
+    if (!(h > 0 && h <= 100000)) throw std::runtime_error("--coverage-height-km: expected a height in (0, 100000] km");
+  std::optional<link::LinkSystem> links;
+  if (!link_config.empty()) links = config::load_link_config(link_config);
+  exports::RangeLayers range;
+  if (links) {
+    range.links = &*links;
+    for (double h : heights_km) range.heights.push_back(h * 1e3);
+  }
   const assessment::Assessment a = output::read_analysis(analysis);
   const auto write = [&](const std::string& path, const std::function<void(std::ostream&)>& writer) {
     if (path.empty()) return;
-    SafeOutput file(path, {analysis});
+    SafeOutput file(path, {analysis, link_config});
     std::ofstream f(file.temporary(), std::ios::binary);
     if (!f) throw std::runtime_error(path + ": cannot open for writing");
     writer(f);
@@ -44,8 +63,8 @@ int export_files(const std::vector<std::string>& args) {
     file.commit();
     std::printf("%s\n", path.c_str());
   };
-  write(kml, [&](std::ostream& o) { exports::write_kml(o, a); });
-  write(geojson, [&](std::ostream& o) { exports::write_geojson(o, a); });
+  write(kml, [&](std::ostream& o) { exports::write_kml(o, a, range); });
+  write(geojson, [&](std::ostream& o) { exports::write_geojson(o, a, range); });
   write(csv, [&](std::ostream& o) { exports::write_csv(o, a); });
   return 0;
 }

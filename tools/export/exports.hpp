@@ -13,16 +13,28 @@
 ///   iip_crossings   where the IIP trace first crosses each destruct line
 ///   launch_site     the first nominal sample
 ///   risk_points     the individual-risk points with their risk
+///   stations        with a link config: its ground stations, with their minimum elevation
+///   station_coverage  each station's coverage ring per vehicle height (link/coverage.hpp):
+///                   inside it the station sees a vehicle at that height above its mask
+///   relays          the relay satellites' sub-satellite points at the epoch
 /// Empty layers are left out. Coordinates lon, lat (deg, longitudes in [-180, 180], 7
 /// decimals); rings closed; outer rings counter-clockwise, holes clockwise.
 #include <iosfwd>
 
 #include "assessment/assessment.hpp"
+#include "link/link_system.hpp"
 
 namespace fp::exports {
 
-void write_kml(std::ostream& out, const assessment::Assessment& a);
-void write_geojson(std::ostream& out, const assessment::Assessment& a);
+/// The range's radio sites on the map: a link config's stations and relays, and the vehicle
+/// heights (m) of the stations' coverage rings.
+struct RangeLayers {
+  const link::LinkSystem* links = nullptr;  ///< none: no range layers
+  std::vector<double> heights;
+};
+
+void write_kml(std::ostream& out, const assessment::Assessment& a, const RangeLayers& range = {});
+void write_geojson(std::ostream& out, const assessment::Assessment& a, const RangeLayers& range = {});
 /// One row per impact: run, class, mode, window, failure_time_s (empty: none), impact_time_s,
 /// weight, latitude_deg, longitude_deg, kinetic_energy_J, mass_kg, casualty_area_m2, counted,
 /// downrange_m, crossrange_m (RFC 4180 quoting).

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "export/text.hpp"
+#include "link/coverage.hpp"
 
 namespace fp::exports::detail {
 namespace {
@@ -87,6 +88,32 @@ void group_features(const assessment::Assessment& a, const std::vector<assessmen
     }
 }
 
+/// The stations (points), their coverage rings per vehicle height (closed lines) and the relays.
+void range_features(const link::LinkSystem& links, const std::vector<double>& heights, std::vector<Feature>& out) {
+  for (const link::GroundStation& s : links.stations) {
+    const earth::Geodetic g = links.shape.to_geodetic(s.position);
+    out.push_back({"stations", s.name, "station", Feature::Kind::point, {g.latitude, g.longitude}, {}, {},
+                   {{"height_m", g.altitude}, {"min_elevation_deg", s.min_elevation * kDeg},
+                    {"mask_points", static_cast<double>(s.mask.size())}}});
+  }
+  for (const link::GroundStation& s : links.stations)
+    for (double h : heights) {
+      const auto ring = link::coverage_ring(s, h, links.shape);
+      if (ring.size() < 3) continue;
+      Feature f{"station_coverage", s.name + ": a vehicle at " + detail::number(h / 1e3) + " km", "coverage",
+                Feature::Kind::lines, {}, {{}}, {}, {{"station", s.name}, {"vehicle_height_km", h / 1e3}}};
+      for (const auto& c : ring) f.lines.back().push_back({c.point.latitude, c.point.longitude});
+      f.lines.back().push_back(f.lines.back().front());
+      out.push_back(std::move(f));
+    }
+  for (const link::Relay& r : links.relays) {
+    const earth::Geodetic g = links.shape.to_geodetic(r.position(0.0));
+    out.push_back({"relays", r.name, "relay", Feature::Kind::point, {g.latitude, g.longitude}, {}, {},
+                   {{"longitude_deg", r.longitude * kDeg}, {"inclination_deg", r.inclination * kDeg},
+                    {"height_km", g.altitude / 1e3}}});
+  }
+}
+
 }  // namespace
 
 TimeRange failure_time_range(const assessment::Assessment& a) {
@@ -102,7 +129,7 @@ int time_bin(const TimeRange& range, double t, int bins) {
   return std::clamp(static_cast<int>((t - range.lo) / (range.hi - range.lo) * bins), 0, bins - 1);
 }
 
-std::vector<Feature> features(const assessment::Assessment& a) {
+std::vector<Feature> features(const assessment::Assessment& a, const RangeLayers& range) {
   std::vector<Feature> out;
   const TimeRange times = failure_time_range(a);
   for (std::size_t i = 0; i < a.impacts.size(); ++i) {
@@ -162,6 +189,7 @@ std::vector<Feature> features(const assessment::Assessment& a) {
                    {{"risk_per_flight", r.risk},
                     {"limit", a.settings.individual_limit},
                     {"within_limit", r.risk <= a.settings.individual_limit ? 1.0 : 0.0}}});
+  if (range.links) range_features(*range.links, range.heights, out);
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "assessment/assessment.hpp"
+#include "export/exports.hpp"
 
 namespace fp::exports::detail {
 
@@ -30,7 +31,7 @@ struct Feature {
 };
 
 /// The features of every layer, in layer order.
-std::vector<Feature> features(const assessment::Assessment& a);
+std::vector<Feature> features(const assessment::Assessment& a, const RangeLayers& range = {});
 
 /// The earliest and latest finite failure time of the impacts (s; lo > hi when none).
 struct TimeRange {

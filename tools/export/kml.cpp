@@ -78,7 +78,7 @@ void placemark(std::ostream& o, const Feature& f) {
 
 }  // namespace
 
-void write_kml(std::ostream& o, const assessment::Assessment& a) {
+void write_kml(std::ostream& o, const assessment::Assessment& a, const RangeLayers& range) {
   const std::string population = a.settings.population_kind() == "synthetic" ? "SYNTHETIC" : a.settings.population_kind();
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n<name>"
     << xml_escape("Footprint: " + a.campaign_name) << "</name>\n<description>"
@@ -102,7 +102,10 @@ void write_kml(std::ostream& o, const assessment::Assessment& a) {
   icon_style(o, "crossing", "ff0000ff", "cross-hairs", 1.0);
   icon_style(o, "site", "ff00ff00", "star", 1.2);
   icon_style(o, "risk", "ffff8000", "homegardenbusiness", 1.0);
-  const std::vector<Feature> fs = detail::features(a);
+  icon_style(o, "station", "ff00ffff", "target", 1.1);
+  line_style(o, "coverage", "ff00d7ff", 1.5);
+  icon_style(o, "relay", "ffff00ff", "star", 1.0);
+  const std::vector<Feature> fs = detail::features(a, range);
   std::string layer;
   for (const Feature& f : fs) {
     if (f.layer != layer) {

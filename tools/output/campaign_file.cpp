@@ -209,7 +209,8 @@ void write_campaign(const std::string& path, const CampaignHeader& h, std::size_
       l_s_worst = runs.numeric("link_seconds_below_worst", 1, "s", "time below the worst-case threshold (samples x interval)");
       l_cmd = runs.numeric("link_margin_at_command", 1, "dB",
                            "command margin when the destruct command was first due (NaN: no command was due)");
-      l_outcome = runs.text("fts_command", "none (no rule fired, or the flight ended first), received (the vehicle destroyed), "
+      l_outcome = runs.text("fts_command", "none (no rule fired, or the flight ended before the command got through), "
+                                           "received (the vehicle destroyed), "
                                            "lost (the link did not close within the retry window: the vehicle flew on)");
       l_cmd_t = runs.numeric("fts_command_time", 1, "s", "when the destruct command was received (NaN: it was not)");
       l_view = runs.numeric("link_min_margin_in_view", 1, "dB",
