@@ -73,18 +73,34 @@ TrackPosition GroundTrack::position(const GeoPoint& p) const {
   const Eigen::Vector3d at = surface_point(p);
   std::vector<double> to_end(ends_.size());  // chords: lower bounds of the geodesic distances
   for (std::size_t k = 0; k < ends_.size(); ++k) to_end[k] = (end_points_[k] - at).norm();
+  const std::size_t n = segments_.size();
+  const auto lower_bound = [&](std::size_t k) { return 0.5 * (to_end[k] + to_end[k + 1] - segments_[k].length); };
   TrackPosition best;
   double best_distance = std::numeric_limits<double>::infinity();
+  std::size_t best_k = n;
   const double inf = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < segments_.size(); ++k) {
+  const auto visit = [&](std::size_t k) {
     const Segment& seg = segments_[k];
-    const bool first = k == 0, last = k + 1 == segments_.size();
-    if (!first && !last && 0.5 * (to_end[k] + to_end[k + 1] - seg.length) >= best_distance) continue;
+    const bool first = k == 0, last = k + 1 == n;
     const Foot f = nearest_on(seg.line, p, first ? -inf : 0.0, last ? inf : seg.length);
-    if (f.distance < best_distance) {
+    // The nearest foot; between equally near ones the first segment's, whatever the visiting order.
+    if (f.distance < best_distance || (f.distance == best_distance && k < best_k)) {
       best_distance = f.distance;
+      best_k = k;
       best = {seg.start + f.s, f.side >= 0 ? f.distance : -f.distance, f.foot, seg.index};
     }
+  };
+  // The segment the bound puts nearest first, so that the bound prunes the others from the
+  // start; the two end segments (extended without bound) always.
+  std::size_t likely = 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if (lower_bound(k) < lower_bound(likely)) likely = k;
+  visit(likely);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k == likely) continue;
+    const bool end_segment = k == 0 || k + 1 == n;
+    if (!end_segment && lower_bound(k) > best_distance) continue;
+    visit(k);
   }
   return best;
 }

@@ -35,7 +35,8 @@ class GroundTrack {
   /// triangle inequality (d_a + d_b - L) / 2 puts beyond the best so far are skipped, with the
   /// chords to the segment's ends for d_a and d_b (a chord is never longer than a surface path,
   /// so the bound still holds; a chord costs a few ns where a geodesic costs a microsecond, and
-  /// a track has hundreds of vertices).
+  /// a track has hundreds of vertices); the segment with the least bound is tried first, so that
+  /// the bound prunes from the start. Between equally near feet, the first segment's.
   TrackPosition position(const GeoPoint& p) const;
 
  private:
