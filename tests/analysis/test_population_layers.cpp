@@ -9,10 +9,13 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include "analysis/casualty.hpp"
+#include "analysis/kde_quadrature.hpp"
 #include "analysis/population_layers.hpp"
 #include "analysis/population_raster.hpp"
 #include "samples.hpp"
@@ -198,4 +201,53 @@ TEST_CASE("overlapping layers that disagree on their people are refused (a units
   const LatLonGrid elsewhere = LatLonGrid::covering(-10 * deg, 10 * deg, -9 * deg, 11 * deg, 0.1 * deg);
   far.grid = PopulationGrid(elsewhere, std::vector<float>(elsewhere.size(), 500.0f));
   CHECK(overlap_people(far, c).cells == 0);
+}
+
+TEST_CASE("population layers: a box without people is told, and skipping it changes no sub-cell that counts") {
+  // Two islands of people in an empty sea (0 people/km^2 around them), the fine grid's western
+  // half empty, and a layer across the antimeridian.
+  const LatLonGrid g = LatLonGrid::covering(20 * deg, -100 * deg, 40 * deg, -60 * deg, 0.5 * deg);
+  std::vector<float> sea(g.size(), 0.0f);
+  sea[static_cast<std::size_t>(16) * g.cols + 40] = 50.0f;  // 28-28.5 N, 80-79.5 W
+  sea[static_cast<std::size_t>(30) * g.cols + 10] = 5.0f;   // 35-35.5 N, 95-94.5 W
+  const PopulationLayers layers(std::vector<PopulationLayer>{{"sea", "", "", false, PopulationGrid(g, sea), {}}, fine()});
+  CHECK(layers.may_have_people(28.1 * deg, -79.9 * deg, 28.2 * deg, -79.8 * deg));  // on the island
+  CHECK(layers.may_have_people(28.2 * deg, -80.4 * deg, 28.3 * deg, -80.3 * deg));  // the fine grid's east
+  CHECK_FALSE(layers.may_have_people(30 * deg, -90 * deg, 33 * deg, -85 * deg));    // open sea
+  CHECK_FALSE(layers.may_have_people(50 * deg, -90 * deg, 60 * deg, -85 * deg));    // outside every layer
+  CHECK(layers.may_have_people(27 * deg, -82 * deg, 37 * deg, -70 * deg));          // a box holding both
+  CHECK(layers.may_have_people(28.1 * deg, (-79.9 + 360) * deg, 28.2 * deg, (-79.8 + 360) * deg));  // a turn east
+  const LatLonGrid date = LatLonGrid::covering(-10 * deg, 170 * deg, 10 * deg, -170 * deg, 1 * deg);
+  std::vector<float> one(date.size(), 0.0f);
+  one[static_cast<std::size_t>(10) * date.cols + 15] = 1.0f;  // 0-1 N, 175-174 W (185-186 E)
+  const PopulationLayers across(PopulationGrid(date, one));
+  CHECK(across.may_have_people(0.2 * deg, 175.2 * deg - 2 * std::numbers::pi, 0.4 * deg, 175.4 * deg - 2 * std::numbers::pi) ==
+        false);  // 184.8 W is 175.2 E, no one there
+  CHECK(across.may_have_people(0.2 * deg, -174.8 * deg, 0.4 * deg, -174.6 * deg));
+  CHECK(across.may_have_people(0.2 * deg, 185.2 * deg, 0.4 * deg, 185.4 * deg));  // the same place, unwrapped east
+  CHECK_FALSE(across.may_have_people(5.2 * deg, -174.8 * deg, 5.4 * deg, -174.6 * deg));  // north of it
+  // The quadrature with the skip visits every sub-cell with people that it visits without.
+  const GeoPoint centre{29.0 * deg, -81.0 * deg};
+  std::mt19937_64 rng(7);
+  const auto points = test::from_plane(centre, test::normal_plane(rng, 400, 300e3, 120e3, 0.5));
+  const TangentPlane plane(centre);
+  const KernelDensity kde(plane.to_plane(points), std::vector<double>(points.size(), 1.0 / points.size()));
+  std::size_t visits[2] = {0, 0};
+  const auto peopled = [&](bool skip) {
+    std::vector<std::tuple<int, int, double, double>> out;
+    const auto visit = [&](int i, int j, double fx, double fy, double, std::size_t, const GeoPoint& c) {
+      ++visits[skip];
+      if (layers.density(c) > 0) out.emplace_back(i, j, fx, fy);
+    };
+    if (skip)
+      for_each_kde_subcell(kde, plane, g, visit, layers.finest_cell_size(),
+                           [&](double s, double w, double n, double e) { return layers.may_have_people(s, w, n, e); });
+    else
+      for_each_kde_subcell(kde, plane, g, visit, layers.finest_cell_size());
+    return out;
+  };
+  const auto all = peopled(false);
+  REQUIRE(all.size() > 100);
+  CHECK(peopled(true) == all);
+  CHECK(visits[1] < visits[0] / 4);  // most of the cloud is over the empty sea
 }

@@ -133,7 +133,9 @@ SmoothedCasualtyTerms smoothed_casualty_terms(const std::vector<Impact>& impacts
         field[n + nx] += (1 - fx) * fy * q;
         field[n + nx + 1] += fx * fy * q;
       },
-      population.finest_cell_size());
+      population.finest_cell_size(),
+      // Where no layer has people, no sub-cell adds anything: such KDE cells are skipped whole.
+      [&](double s, double w, double n, double e) { return population.may_have_people(s, w, n, e); });
   for (const auto& [key, m] : mass) out.expectation.cells.push_back({key, population.centre(key), m.first, m.second, m.first * m.second});
   finish(out.expectation);
   const std::vector<double> a = kde.sample_integrals(field);

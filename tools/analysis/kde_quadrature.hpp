@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 #include <vector>
 
 #include "analysis/geo.hpp"
@@ -26,10 +27,13 @@ namespace fp::analysis {
 /// sub-cell's density is the bilinear
 /// (1-fy)((1-fx) D(i,j) + fx D(i+1,j)) + fy((1-fx) D(i,j+1) + fx D(i+1,j+1)).
 /// Sub-cells are at most half a cell of `grid`, or of `finest_cell` (rad) when it is smaller
-/// (finer data read inside the grid's cells, such as a fine population layer).
-template <class Visit>
+/// (finer data read inside the grid's cells, such as a fine population layer). With `matters`,
+/// a KDE cell is left out when matters(south, west, north, east) is false for the box of its
+/// corners (which holds its sub-cells' centres: bilinear in latitude and longitude): a caller
+/// that does nothing where, say, no one lives skips the cell whole, with the same result.
+template <class Visit, class Matters = std::nullptr_t>
 void for_each_kde_subcell(const KernelDensity& kde, const TangentPlane& plane, const LatLonGrid& grid, Visit&& visit,
-                          double finest_cell = 0) {
+                          double finest_cell = 0, Matters matters = nullptr) {
   const int nx = kde.nx(), ny = kde.ny();
   const auto active = [&](int i, int j) {
     return kde.node_density(i, j) > 0 || kde.node_density(i + 1, j) > 0 ||
@@ -67,6 +71,13 @@ void for_each_kde_subcell(const KernelDensity& kde, const TangentPlane& plane, c
       if (!active(i, j)) continue;
       const GeoPoint p00 = geodetic(i, j), p10 = geodetic(i + 1, j);
       const GeoPoint p01 = geodetic(i, j + 1), p11 = geodetic(i + 1, j + 1);
+      if constexpr (!std::is_same_v<Matters, std::nullptr_t>) {
+        if (!matters(std::min({p00.latitude, p10.latitude, p01.latitude, p11.latitude}),
+                     std::min({p00.longitude, p10.longitude, p01.longitude, p11.longitude}),
+                     std::max({p00.latitude, p10.latitude, p01.latitude, p11.latitude}),
+                     std::max({p00.longitude, p10.longitude, p01.longitude, p11.longitude})))
+          continue;
+      }
       for (int b = 0; b < s; ++b) {
         const double fy = (b + 0.5) / s;
         for (int a = 0; a < s; ++a) {

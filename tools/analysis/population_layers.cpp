@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "analysis/population_raster.hpp"
@@ -14,12 +15,63 @@ namespace fp::analysis {
 PopulationLayers::PopulationLayers(PopulationGrid grid) {
   PopulationLayer layer{"population", "", "", false, std::move(grid), {}};
   layers_.push_back(std::move(layer));
+  index_people();
 }
 
 PopulationLayers::PopulationLayers(std::vector<PopulationLayer> layers) : layers_(std::move(layers)) {
   std::stable_sort(layers_.begin(), layers_.end(), [](const PopulationLayer& a, const PopulationLayer& b) {
     return a.grid.grid().cell_size < b.grid.grid().cell_size;
   });
+  index_people();
+}
+
+void PopulationLayers::index_people() {
+  occupied_.clear();
+  for (const PopulationLayer& layer : layers_) {
+    const LatLonGrid& g = layer.grid.grid();
+    const std::size_t w = static_cast<std::size_t>(g.cols) + 1;
+    std::vector<std::uint32_t> sat(static_cast<std::size_t>(g.rows + 1) * w, 0);
+    for (int r = 0; r < g.rows; ++r)
+      for (int c = 0; c < g.cols; ++c) {
+        const std::size_t cell = static_cast<std::size_t>(r) * static_cast<std::size_t>(g.cols) + static_cast<std::size_t>(c);
+        const std::uint32_t here = layer.grid.has_data(cell) && layer.grid.cell_density(cell) > 0 ? 1 : 0;
+        const std::size_t n = static_cast<std::size_t>(r + 1) * w + static_cast<std::size_t>(c + 1);
+        sat[n] = here + sat[n - 1] + sat[n - w] - sat[n - w - 1];
+      }
+    occupied_.push_back(std::move(sat));
+  }
+}
+
+bool PopulationLayers::may_have_people(double south, double west, double north, double east) const {
+  constexpr double two_pi = 2 * std::numbers::pi;
+  if (!(east - west < two_pi - 1e-9)) return true;  // the whole circle (or NaN): no saving worth the care
+  for (std::size_t k = 0; k < layers_.size(); ++k) {
+    const LatLonGrid& g = layers_[k].grid.grid();
+    const std::vector<std::uint32_t>& sat = occupied_[k];
+    const std::size_t w = static_cast<std::size_t>(g.cols) + 1;
+    // Rows and columns one cell wider than the box on every side (the index's slack at cell edges).
+    const int r0 = std::max(0, static_cast<int>(std::floor((south - g.south) / g.cell_size)) - 1);
+    const int r1 = std::min(g.rows - 1, static_cast<int>(std::floor((north - g.south) / g.cell_size)) + 1);
+    if (r0 > r1) continue;
+    const auto count = [&](int c0, int c1) -> std::uint32_t {
+      c0 = std::max(c0, 0);
+      c1 = std::min(c1, g.cols - 1);
+      if (c0 > c1) return 0;
+      const auto at = [&](int r, int c) { return sat[static_cast<std::size_t>(r) * w + static_cast<std::size_t>(c)]; };
+      return at(r1 + 1, c1 + 1) - at(r0, c1 + 1) - at(r1 + 1, c0) + at(r0, c0);
+    };
+    // The box's longitudes from the grid's west edge, in [0, 2 pi) for its west side; the box
+    // and its copy one turn west meet the grid's columns [0, cols).
+    double d0 = std::fmod(west - g.west, two_pi);
+    if (d0 < 0) d0 += two_pi;
+    const double d1 = d0 + (east - west);
+    for (double shift : {0.0, two_pi}) {
+      const int c0 = static_cast<int>(std::floor((d0 - shift) / g.cell_size)) - 1;
+      const int c1 = static_cast<int>(std::floor((d1 - shift) / g.cell_size)) + 1;
+      if (count(c0, c1) > 0) return true;
+    }
+  }
+  return false;
 }
 
 std::optional<PopulationLayers::Cell> PopulationLayers::find(const GeoPoint& p) const {

@@ -58,6 +58,10 @@ class PopulationLayers {
   double density(const GeoPoint& p) const;
   /// The country code of p: that of the finest layer with country codes that covers p (0 none).
   int country(const GeoPoint& p) const;
+  /// False only if no layer has a cell of positive density within a cell of the box
+  /// [south, north] x [west, east] (rad; east >= west, longitudes unwrapped): then density() is 0
+  /// everywhere in it. A summed-area table of each layer's occupied cells answers it in O(1).
+  bool may_have_people(double south, double west, double north, double east) const;
 
   /// A key unique over the layers' cells, and back.
   static std::uint64_t key(const Cell& c) { return (static_cast<std::uint64_t>(c.layer) << 40) | c.cell; }
@@ -72,8 +76,11 @@ class PopulationLayers {
   void set_countries(std::map<int, Country> countries) { countries_ = std::move(countries); }
 
  private:
+  void index_people();
   std::vector<PopulationLayer> layers_;
   std::map<int, Country> countries_;
+  /// Per layer, (rows + 1) x (cols + 1) counts of cells with density > 0 south-west of each node.
+  std::vector<std::vector<std::uint32_t>> occupied_;
 };
 
 /// The people of each country code in a layer with country codes (density x the WGS84 cell
