@@ -109,5 +109,8 @@ fly_allocated() {
 check "allocate: Neyman counts from a pilot" allocate_from_pilot
 check "the campaign flies with the allocated counts" fly_allocated
 check "allocate refuses a pilot of another probability model" "! $fp allocate $strata --pilot $tmp/oa.h5 --set campaign.probability.pf=0.2 2> $tmp/err.txt && grep -q 'another probability model' $tmp/err.txt"
+half=$((impacts / 2))
+check "above --max-impact-points the points are the documented selection" "$fp export $tmp/a.h5 --kml $tmp/h.kml --csv $tmp/h.csv --max-impact-points $half > $tmp/h.txt && grep -q \"impacts: $half of $impacts impacts\" $tmp/h.txt && ogrinfo -ro -al -so $tmp/h.kml > $tmp/hk.txt 2>&1 && [ \"\$(count $tmp/hk.txt impacts)\" = $half ] && [ \$((\$(wc -l < $tmp/h.csv) - 1)) = $half ] && grep -q ',sample$' $tmp/h.csv"
+check "--all-impacts overrides it" "$fp export $tmp/a.h5 --csv $tmp/all.csv --max-impact-points $half --all-impacts > /dev/null && [ \$((\$(wc -l < $tmp/all.csv) - 1)) = $impacts ] && ! grep -q ',sample$' $tmp/all.csv"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -4,9 +4,12 @@
 // reads the files back with GDAL.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <iterator>
 #include <numbers>
 #include <regex>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "../assessment/tiny_campaign.hpp"
@@ -122,7 +125,8 @@ TEST_CASE("range layers: stations, their coverage rings per height, relays", "[e
   links.stations.push_back(link::GroundStation::at("cape", {28.48 * std::numbers::pi / 180, -80.57 * std::numbers::pi / 180, 10},
                                                    links.shape, 2 * std::numbers::pi / 180));
   links.relays.push_back({"tdrs_41w", -41 * std::numbers::pi / 180});
-  const exports::RangeLayers range{&links, {100e3, 200e3}};
+  exports::ExportOptions range;
+  range.range = {&links, {100e3, 200e3}};
   const auto fs = exports::detail::features(a, range);
   std::vector<std::string> layers;
   for (const auto& f : fs)
@@ -148,4 +152,55 @@ TEST_CASE("range layers: stations, their coverage rings per height, relays", "[e
   exports::write_kml(kml, a, range);
   CHECK(kml.str().find("<Folder><name>station_coverage</name>") != std::string::npos);
   CHECK(kml.str().find("cape: a vehicle at 100 km") != std::string::npos);
+}
+
+TEST_CASE("impact points above the budget: the worst runs whole, a uniform sample of the rest", "[export]") {
+  const auto a = test::tiny_assessment();
+  REQUIRE(a.casualty);
+  const std::size_t n = a.impacts.size();
+  REQUIRE(n >= 6);
+  // Within the budget: every impact, flagged all.
+  const auto all = exports::select_impacts(a, {n, 2});
+  CHECK(!all.sampled());
+  CHECK(all.impacts.size() == n);
+  CHECK(std::all_of(all.kept.begin(), all.kept.end(), [](auto k) { return k == exports::ImpactSelection::Kept::all; }));
+  CHECK(exports::select_impacts(a, {0, 2}).impacts.size() == n);  // 0: no budget
+  // Above it: the budget exactly, in the assessment's order, the same every time.
+  const std::size_t budget = 3 * n / 4;
+  const auto s = exports::select_impacts(a, {budget, 2});
+  CHECK(s.sampled());
+  CHECK(s.impacts.size() == budget);
+  CHECK(std::is_sorted(s.impacts.begin(), s.impacts.end()));
+  CHECK(exports::select_impacts(a, {budget, 2}).impacts == s.impacts);
+  // The worst runs by weighted casualty area are whole; no other run is worse than them.
+  CHECK(s.worst_runs >= 1);
+  std::map<std::uint64_t, double> area;
+  for (const auto& im : a.impacts)
+    if (im.counted) area[im.run] += im.weight * im.casualty_area;
+  std::set<std::uint64_t> worst;
+  for (std::size_t k = 0; k < s.impacts.size(); ++k)
+    if (s.kept[k] == exports::ImpactSelection::Kept::worst_run) worst.insert(a.impacts[s.impacts[k]].run);
+  CHECK(worst.size() == s.worst_runs);
+  double least_worst = INFINITY;
+  for (std::uint64_t r : worst) least_worst = std::min(least_worst, area[r]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t r = a.impacts[i].run;
+    const bool in = std::binary_search(s.impacts.begin(), s.impacts.end(), i);
+    if (worst.count(r)) CHECK(in);  // whole
+    else CHECK(area[r] <= least_worst);
+  }
+  CHECK(s.sample_fraction > 0);
+  CHECK(s.sample_fraction < 1);
+  // The outputs carry the selection and say so.
+  exports::ExportOptions o;
+  o.points = {budget, 2};
+  CHECK(exports::detail::features(a, o).size() == exports::detail::features(a).size() - (n - budget));
+  std::ostringstream kml, csv;
+  exports::write_kml(kml, a, o);
+  CHECK(kml.str().find(std::to_string(budget) + " of " + std::to_string(n) + " impacts") != std::string::npos);
+  exports::write_csv(csv, a, o.points);
+  const std::string rows = csv.str();
+  CHECK(static_cast<std::size_t>(std::count(rows.begin(), rows.end(), '\n')) == budget + 1);
+  CHECK(rows.find(",worst_run\n") != std::string::npos);
+  CHECK(rows.find(",sample\n") != std::string::npos);
 }

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numbers>
+#include <set>
 
 #include "export/text.hpp"
 #include "link/coverage.hpp"
@@ -129,10 +131,12 @@ int time_bin(const TimeRange& range, double t, int bins) {
   return std::clamp(static_cast<int>((t - range.lo) / (range.hi - range.lo) * bins), 0, bins - 1);
 }
 
-std::vector<Feature> features(const assessment::Assessment& a, const RangeLayers& range) {
+std::vector<Feature> features(const assessment::Assessment& a, const ExportOptions& options) {
   std::vector<Feature> out;
   const TimeRange times = failure_time_range(a);
-  for (std::size_t i = 0; i < a.impacts.size(); ++i) {
+  const ImpactSelection selection = select_impacts(a, options.points);
+  for (std::size_t n = 0; n < selection.impacts.size(); ++n) {
+    const std::size_t i = selection.impacts[n];
     const auto& im = a.impacts[i];
     Feature f{"impacts", a.classes[im.cls].name, "impact" + std::to_string(im.cls) + "_" + std::to_string(time_bin(times, im.failure_time, kTimeBins)),
               Feature::Kind::point, im.point, {}, {}, {}};
@@ -145,7 +149,8 @@ std::vector<Feature> features(const assessment::Assessment& a, const RangeLayers
                     {"impact_time_s", im.time},
                     {"weight", im.weight},
                     {"kinetic_energy_J", im.kinetic_energy},
-                    {"mass_kg", im.mass}};
+                    {"mass_kg", im.mass},
+                    {"kept", std::string(to_string(selection.kept[n]))}};
     out.push_back(std::move(f));
   }
   group_features(a, a.groups, "contours", true, out);
@@ -189,8 +194,91 @@ std::vector<Feature> features(const assessment::Assessment& a, const RangeLayers
                    {{"risk_per_flight", r.risk},
                     {"limit", a.settings.individual_limit},
                     {"within_limit", r.risk <= a.settings.individual_limit ? 1.0 : 0.0}}});
-  if (range.links) range_features(*range.links, range.heights, out);
+  if (options.range.links) range_features(*options.range.links, options.range.heights, out);
   return out;
 }
 
+
 }  // namespace fp::exports::detail
+
+namespace fp::exports {
+
+std::string impact_note(const ImpactSelection& s) {
+  if (!s.sampled()) return "all " + std::to_string(s.total) + " impacts";
+  const std::string share = detail::number(100 * s.sample_fraction, 3) + " %";
+  return std::to_string(s.impacts.size()) + " of " + std::to_string(s.total) + " impacts: " +
+         (s.worst_runs > 0 ? "every impact of the " + std::to_string(s.worst_runs) +
+                                 " runs with the largest weighted casualty area and a uniform sample of " + share +
+                                 " of the others (property kept: worst_run or sample)"
+                           : "a uniform sample of " + share + " (property kept: sample)");
+}
+
+const char* to_string(ImpactSelection::Kept k) {
+  switch (k) {
+    case ImpactSelection::Kept::all: return "all";
+    case ImpactSelection::Kept::worst_run: return "worst_run";
+    case ImpactSelection::Kept::sample: return "sample";
+  }
+  return "?";
+}
+
+ImpactSelection select_impacts(const assessment::Assessment& a, const ImpactPoints& points) {
+  ImpactSelection s;
+  s.total = a.impacts.size();
+  if (points.max_points == 0 || s.total <= points.max_points) {
+    s.impacts.resize(s.total);
+    for (std::size_t i = 0; i < s.total; ++i) s.impacts[i] = i;
+    s.kept.assign(s.total, ImpactSelection::Kept::all);
+    return s;
+  }
+  // The runs, worst first: by their weighted casualty area (the counted impacts' A_c times the
+  // run's weight: what an analysis file keeps of every impact), then weight, then run id.
+  struct Run {
+    std::uint64_t id;
+    double score = 0, weight = 0;
+    std::size_t impacts = 0;
+  };
+  std::map<std::uint64_t, Run> by_id;
+  for (const auto& im : a.impacts) {
+    Run& r = by_id.try_emplace(im.run, Run{im.run}).first->second;
+    if (im.counted) r.score += im.weight * im.casualty_area;
+    r.weight = im.weight;
+    ++r.impacts;
+  }
+  std::vector<Run> runs;
+  for (const auto& [id, r] : by_id) runs.push_back(r);
+  std::sort(runs.begin(), runs.end(), [](const Run& x, const Run& y) {
+    if (x.score != y.score) return x.score > y.score;
+    if (x.weight != y.weight) return x.weight > y.weight;
+    return x.id < y.id;
+  });
+  std::set<std::uint64_t> worst;
+  std::size_t kept = 0;
+  for (const Run& r : runs) {
+    if (worst.size() >= points.worst_runs || !(r.score > 0) || kept + r.impacts > points.max_points / 2) break;  // half the budget at most
+    worst.insert(r.id);
+    kept += r.impacts;
+  }
+  s.worst_runs = worst.size();
+  // The others: those with the least hash of their index, as many as the budget leaves.
+  std::vector<std::pair<std::uint64_t, std::size_t>> rest;
+  for (std::size_t i = 0; i < s.total; ++i)
+    if (!worst.count(a.impacts[i].run)) {
+      std::uint64_t z = i + 0x9e3779b97f4a7c15ull;  // splitmix64
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+      rest.emplace_back(z ^ (z >> 31), i);
+    }
+  const std::size_t take = std::min(rest.size(), points.max_points - kept);
+  std::nth_element(rest.begin(), rest.begin() + static_cast<long>(take), rest.end());
+  std::vector<char> sampled(s.total, 0);
+  for (std::size_t k = 0; k < take; ++k) sampled[rest[k].second] = 1;
+  s.sample_fraction = rest.empty() ? 1.0 : static_cast<double>(take) / static_cast<double>(rest.size());
+  for (std::size_t i = 0; i < s.total; ++i) {
+    if (worst.count(a.impacts[i].run)) s.impacts.push_back(i), s.kept.push_back(ImpactSelection::Kept::worst_run);
+    else if (sampled[i]) s.impacts.push_back(i), s.kept.push_back(ImpactSelection::Kept::sample);
+  }
+  return s;
+}
+
+}  // namespace fp::exports

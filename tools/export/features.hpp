@@ -31,7 +31,7 @@ struct Feature {
 };
 
 /// The features of every layer, in layer order.
-std::vector<Feature> features(const assessment::Assessment& a, const RangeLayers& range = {});
+std::vector<Feature> features(const assessment::Assessment& a, const ExportOptions& options = {});
 
 /// The earliest and latest finite failure time of the impacts (s; lo > hi when none).
 struct TimeRange {

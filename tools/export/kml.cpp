@@ -78,13 +78,14 @@ void placemark(std::ostream& o, const Feature& f) {
 
 }  // namespace
 
-void write_kml(std::ostream& o, const assessment::Assessment& a, const RangeLayers& range) {
+void write_kml(std::ostream& o, const assessment::Assessment& a, const ExportOptions& options) {
   const std::string population = a.settings.population_kind() == "synthetic" ? "SYNTHETIC" : a.settings.population_kind();
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n<name>"
     << xml_escape("Footprint: " + a.campaign_name) << "</name>\n<description>"
     << xml_escape("Campaign " + a.campaign_name + " (seed " + std::to_string(a.seed) + ", " + std::to_string(a.runs) +
                   " runs, from " + a.source_file + "). Impact icons: shape by class, colour by failure time (dark: early, "
-                  "yellow: late, grey: none). Weights per flight (probability_scale / N). Population grid: " + population + ".")
+                  "yellow: late, grey: none); " + impact_note(select_impacts(a, options.points)) +
+                  ". Weights per flight (probability_scale / N). Population grid: " + population + ".")
     << "</description>\n";
   for (std::size_t c = 0; c < a.classes.size(); ++c)
     for (int b = 0; b <= detail::kTimeBins; ++b)
@@ -105,7 +106,7 @@ void write_kml(std::ostream& o, const assessment::Assessment& a, const RangeLaye
   icon_style(o, "station", "ff00ffff", "target", 1.1);
   line_style(o, "coverage", "ff00d7ff", 1.5);
   icon_style(o, "relay", "ffff00ff", "star", 1.0);
-  const std::vector<Feature> fs = detail::features(a, range);
+  const std::vector<Feature> fs = detail::features(a, options);
   std::string layer;
   for (const Feature& f : fs) {
     if (f.layer != layer) {
