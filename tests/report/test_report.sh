@@ -21,6 +21,14 @@ extra=""; [ "$have_analyze" = 1 ] && [ -f "$acfg" ] && extra="--analysis-config 
 check "footprint report" "$fp report $tmp/r.h5 --out $tmp/report $extra > $tmp/report.txt 2>&1 || { cat $tmp/report.txt; false; }"
 page=$tmp/report/index.html
 check "index.html written" "test -s $page"
+# A config named on the command line is used or refused, never silently replaced by a default.
+check "a named --analysis-config that does not exist is refused, nothing written" \
+  "! $fp report $tmp/r.h5 --out $tmp/noa --analysis-config $tmp/none.yaml --no-thesis 2> $tmp/err.txt && grep -q 'analysis-config .*none.yaml: cannot open' $tmp/err.txt && [ ! -e $tmp/noa/index.html ]"
+check "a named --thesis-config that does not exist is refused, nothing written" \
+  "! $fp report $tmp/r.h5 --out $tmp/not --thesis-config $tmp/none.yaml --no-analysis 2> $tmp/err.txt && grep -q 'thesis-config .*none.yaml: cannot open' $tmp/err.txt && [ ! -e $tmp/not/index.html ]"
+printf 'analysis: {colour: red}\n' > $tmp/bad-analysis.yaml
+check "a named --analysis-config that analyze refuses stops the report" \
+  "! $fp report $tmp/r.h5 --out $tmp/bad --analysis-config $tmp/bad-analysis.yaml --no-thesis > /dev/null 2> $tmp/err.txt && grep -q 'analyze failed with --analysis-config' $tmp/err.txt && [ ! -e $tmp/bad/index.html ]"
 check "every image is an embedded PNG data URI" \
   "grep -o '<img [^>]*>' $page | grep -c 'src=\"data:image/png;base64,' > $tmp/n_img && \
    test \$(cat $tmp/n_img) -ge 6 && ! grep -o '<img [^>]*>' $page | grep -qv 'src=\"data:image/png;base64,'"

@@ -212,6 +212,12 @@ int report(const std::vector<std::string>& args) {
   if (out.empty()) throw std::runtime_error("missing --out DIR");
   if (!fs::is_regular_file(results)) throw std::runtime_error("cannot open " + results);
   if (!analysis.empty() && !fs::is_regular_file(analysis)) throw std::runtime_error("cannot open " + analysis);
+  // A config the user names is used or refused; only an option left out falls back.
+  const bool thesis_named = !vm->at("thesis-config").defaulted();
+  if (!analysis_config.empty() && !fs::is_regular_file(analysis_config))
+    throw std::runtime_error("--analysis-config " + analysis_config + ": cannot open it");
+  if (thesis_named && !no_thesis && !fs::is_regular_file(thesis_config))
+    throw std::runtime_error("--thesis-config " + thesis_config + ": cannot open it");
   for (const std::string& l : links)
     if (!fs::is_regular_file(l)) throw std::runtime_error("cannot open " + l);
   // Both inputs are read through the project's readers first, which check every table's shape
@@ -231,9 +237,11 @@ int report(const std::vector<std::string>& args) {
       fly_thesis(thesis_config, thesis);
       std::printf("flew the thesis case %s into %s (%.1f s)\n", thesis_config.c_str(), thesis.c_str(), seconds());
     } catch (const std::exception& e) {
+      if (thesis_named) throw std::runtime_error("--thesis-config " + thesis_config + ": " + e.what());
       std::fprintf(stderr, "footprint report: warning: no thesis plots (%s)\n", e.what());
       thesis.clear();
     } catch (const H5::Exception& e) {
+      if (thesis_named) throw std::runtime_error("--thesis-config " + thesis_config + ": " + thesis + ": " + e.getDetailMsg());
       std::fprintf(stderr, "footprint report: warning: no thesis plots (%s: %s)\n", thesis.c_str(), e.getDetailMsg().c_str());
       thesis.clear();
     }
@@ -249,6 +257,9 @@ int report(const std::vector<std::string>& args) {
       if (rc == 0 && fs::is_regular_file(target)) {
         analysis = target;
         std::printf("analysed %s into %s (%.1f s)\n", results.c_str(), target.c_str(), seconds());
+      } else if (!analysis_config.empty()) {
+        throw std::runtime_error("footprint analyze failed with --analysis-config " + analysis_config + " (exit " +
+                                 std::to_string(rc) + ")");
       } else {
         std::fprintf(stderr, "footprint report: warning: footprint analyze failed (exit %d); results-only report\n", rc);
       }

@@ -109,7 +109,6 @@ scenarios::FailureMode read_mode(const MapReader& parent, YAML::Node n, const st
 
 namespace {
 
-/// The campaign in `root`; `base` reads its mission (from the file it names, or as recorded).
 /// Reads a link config: its text and its links (from the file it names, or as recorded).
 using LinkReader = std::function<std::pair<std::string, link::LinkSystem>(const std::string& path)>;
 
@@ -137,6 +136,8 @@ CampaignLink read_link(MapReader& m, const std::string& dir, const LinkReader& r
   return c;
 }
 
+/// The campaign in `root`; `base_mission` reads its mission and `link_reader` a link section's
+/// config (from the files they name, or as recorded).
 CampaignSpec read_campaign(MapReader& root, const std::string& path, const std::string& dir,
                            const std::function<AnySpec(const std::string& mission_path, Document*)>& base_mission,
                            const LinkReader& link_reader) {

@@ -24,15 +24,35 @@ std::size_t rows_of(const H5::Group& g, const std::string& name) {
   return dims[0];
 }
 
+/// Values a row of a column holds as campaign_file.cpp writes it: 3 for the vectors, one per
+/// dispersed parameter for dispersed, 1 (a 1-D dataset) for the rest.
+std::size_t expected_width(const H5::Group& g, const std::string& name) {
+  if (name == "position_g" || name == "rate_impulse" || name == "orbit") return 3;
+  if (name == "dispersed") return g.nameExists("dispersed_columns") ? read_strings(g, "dispersed_columns").size() : 0;
+  return 1;
+}
+
 void check_columns(const H5::Group& g, std::initializer_list<const char*> required) {
   for (const char* name : required)
     if (!g.nameExists(name)) throw std::runtime_error(g.getObjName() + "/" + name + " is missing");
   const std::size_t rows = rows_of(g, "run");
-  for (hsize_t i = 0; i < g.getNumObjs(); ++i)  // the optional columns too (dispersed, journal_check)
-    if (const std::string name = g.getObjnameByIdx(i); name != "dispersed_columns")
-      if (const std::size_t n = rows_of(g, name); n != rows)
-        throw std::runtime_error(g.getObjName() + "/" + name + " has " + std::to_string(n) + " rows, " + g.getObjName() +
-                                 "/run " + std::to_string(rows));
+  for (hsize_t i = 0; i < g.getNumObjs(); ++i) {  // the optional columns too (dispersed, journal_check)
+    const std::string name = g.getObjnameByIdx(i);
+    if (name == "dispersed_columns") continue;
+    if (const std::size_t n = rows_of(g, name); n != rows)
+      throw std::runtime_error(g.getObjName() + "/" + name + " has " + std::to_string(n) + " rows, " + g.getObjName() +
+                               "/run " + std::to_string(rows));
+    // Its shape: a merge copies columns as they are, so a malformed one is refused here.
+    const H5::DataSpace space = g.openDataSet(name).getSpace();
+    hsize_t dims[2] = {0, 1};
+    space.getSimpleExtentDims(dims);
+    const std::size_t want = expected_width(g, name);
+    const bool ok = want == 1 ? space.getSimpleExtentNdims() == 1 : space.getSimpleExtentNdims() == 2 && dims[1] == want;
+    if (!ok)
+      throw std::runtime_error(g.getObjName() + "/" + name + " has " +
+                               (space.getSimpleExtentNdims() == 1 ? std::string("1 value") : std::to_string(dims[1]) + " values") +
+                               " a row, expected " + std::to_string(want) + (want == 1 ? " (a 1-D column)" : ""));
+  }
 }
 
 }  // namespace
