@@ -73,6 +73,8 @@ refused "format not told by the name" "cannot tell the track's format" $tmp/trac
 refused "missing track" "cannot (be )?(open|read)" $tmp/none.json --vehicle $f9 --out $tmp/x.h5
 refused "output over the track" "(same file|input)" $ses9 --vehicle $f9 --out $ses9
 refused "bad step" "--step must be" $ses9 --vehicle $f9 --out $tmp/x.h5 --step 0
+refused "a curve step finer than the track resolves" "--curve-step .* is finer than the track resolves: at least 0.001" $ses9 --vehicle $f9 --out $tmp/x.h5 --curve-step 1e-300
+refused "a smoothing step finer than the track resolves" "--step .* is finer than the track resolves" $ses9 --vehicle $f9 --out $tmp/x.h5 --step 1e-9
 refused "a ballistic body's file as a track" "no /vehicle group" $tmp/ball.h5 --vehicle $d2 --out $tmp/x.h5
 refused "a YAML file as an HDF5 track" "cannot be read as HDF5" $d2 --format h5 --vehicle $d2 --out $tmp/x.h5
 printf '# frame: ecef\ntime,x,y,z\n0,6378,0,0\n1,6379,0,0\n' > $tmp/km.csv

@@ -180,14 +180,30 @@ int reconstruct(const std::vector<std::string>& args) {
   o.smoothing.find_kinks = !no_kinks;
   if (vm->count("azimuth")) o.azimuth = azimuth_deg * kDeg;
   std::size_t samples = 0;
+  // The steps against what the track can resolve: a millisecond at the finest, and at most a
+  // million points over its span (a step of 1e-300 s would allocate without end).
+  const auto check_steps = [&](const std::vector<double>& time) {
+    if (time.size() < 2) return;
+    const double span = time.back() - time.front();
+    const double finest = std::max(1e-3, span / 1e6);
+    for (const auto& [name, v] : {std::pair<const char*, double>{"--step", o.smoothing.step}, {"--curve-step", curve_step}})
+      if (v < finest) {
+        char b[256];
+        std::snprintf(b, sizeof b, "%s %g s is finer than the track resolves: at least %g s (1 ms, and at most 10^6 points "
+                      "over its %g s)", name, v, finest, span);
+        throw std::runtime_error(b);
+      }
+  };
   const tracking::Reconstruction r = [&] {
     if (webcast) {
       const tracking::SpeedAltitudeTrack data = tracking::read_webcast_telemetry(track);
       samples = data.time.size();
+      check_steps(data.time);
       return tracking::reconstruct(data, track, *launch, prepared, o);
     }
     const tracking::StateTrack data = format == "csv" ? tracking::read_tracking_csv(track) : tracking::read_trajectory_h5(track);
     samples = data.time.size();
+    check_steps(data.time);
     return tracking::reconstruct(data, track, *launch, prepared, o);
   }();
 
