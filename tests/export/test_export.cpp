@@ -198,7 +198,7 @@ TEST_CASE("impact points above the budget: the worst runs whole, a uniform sampl
   std::ostringstream kml, csv;
   exports::write_kml(kml, a, o);
   CHECK(kml.str().find(std::to_string(budget) + " of " + std::to_string(n) + " impacts") != std::string::npos);
-  exports::write_csv(csv, a, o.points);
+  exports::write_csv(csv, a, o);
   const std::string rows = csv.str();
   CHECK(static_cast<std::size_t>(std::count(rows.begin(), rows.end(), '\n')) == budget + 1);
   CHECK(rows.find(",worst_run\n") != std::string::npos);

@@ -25,10 +25,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const test::Launch& base() {
-  static const test::Launch b = test::load_launch("delta2-ascent.yaml");
-  return b;
-}
+const test::Launch& base() { return test::delta2_ascent(); }
 
 /// One command station 3.8 km from the pad (as in configs/link-delta2.yaml), a UHF uplink whose
 /// margin crosses 12 and 6 dB within the first stage's flight.

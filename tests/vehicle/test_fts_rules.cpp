@@ -27,10 +27,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const test::Launch& base() {
-  static const test::Launch b = test::load_launch("delta2-ascent.yaml");
-  return b;
-}
+const test::Launch& base() { return test::delta2_ascent(); }
 
 /// The ascent with failure f and the rules; without `structure`, no q-alpha limit (so that a
 /// malfunction turn lives through a destruct delay in the atmosphere).

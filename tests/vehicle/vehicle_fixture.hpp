@@ -27,6 +27,12 @@ inline Launch load_launch(const std::string& config, const std::vector<std::stri
   return l;
 }
 
+/// The Delta II ascent (configs/delta2-ascent.yaml), loaded once.
+inline const Launch& delta2_ascent() {
+  static const Launch b = load_launch("delta2-ascent.yaml");
+  return b;
+}
+
 inline vehicle::VehicleRunResult fly(const Launch& l, double max_time, double dt = 1.0, bool debris = true) {
   vehicle::VehicleFlightSettings s;
   s.integrator = l.spec.mission.integrator;

@@ -72,12 +72,12 @@ int export_files(const std::vector<std::string>& args) {
     file.commit();
     std::printf("%s\n", path.c_str());
   };
+  options.selection = exports::select_impacts(a, options.points);  // once for every file
   write(kml, [&](std::ostream& o) { exports::write_kml(o, a, options); });
   write(geojson, [&](std::ostream& o) { exports::write_geojson(o, a, options); });
-  write(csv, [&](std::ostream& o) { exports::write_csv(o, a, options.points); });
-  const exports::ImpactSelection selection = exports::select_impacts(a, options.points);
-  if (selection.sampled())
-    std::printf("impacts: %s (--all-impacts writes every one)\n", exports::impact_note(selection).c_str());
+  write(csv, [&](std::ostream& o) { exports::write_csv(o, a, options); });
+  if (options.selection->sampled())
+    std::printf("impacts: %s (--all-impacts writes every one)\n", exports::impact_note(*options.selection).c_str());
   return 0;
 }
 

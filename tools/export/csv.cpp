@@ -1,16 +1,17 @@
 #include <ostream>
 
 #include "export/exports.hpp"
+#include "export/features.hpp"
 #include "export/text.hpp"
 
 namespace fp::exports {
 
-void write_csv(std::ostream& o, const assessment::Assessment& a, const ImpactPoints& points) {
+void write_csv(std::ostream& o, const assessment::Assessment& a, const ExportOptions& options) {
   using detail::csv_field;
   using detail::number;
   o << "run,class,mode,window,failure_time_s,impact_time_s,weight,latitude_deg,longitude_deg,kinetic_energy_J,mass_kg,"
        "casualty_area_m2,counted,downrange_m,crossrange_m,kept\n";
-  const ImpactSelection selection = select_impacts(a, points);
+  const ImpactSelection selection = detail::selection_for(a, options);
   for (std::size_t n = 0; n < selection.impacts.size(); ++n) {
     const auto& im = a.impacts[selection.impacts[n]];
     const std::string ll = detail::lon_lat(im.point, ",");

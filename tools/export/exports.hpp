@@ -24,6 +24,7 @@
 /// Empty layers are left out. Coordinates lon, lat (deg, longitudes in [-180, 180], 7
 /// decimals); rings closed; outer rings counter-clockwise, holes clockwise.
 #include <iosfwd>
+#include <optional>
 
 #include "assessment/assessment.hpp"
 #include "link/link_system.hpp"
@@ -67,6 +68,9 @@ ImpactSelection select_impacts(const assessment::Assessment& a, const ImpactPoin
 struct ExportOptions {
   RangeLayers range;
   ImpactPoints points;
+  /// select_impacts(a, points) made once by a caller that writes several files; unset: each
+  /// writer makes it.
+  std::optional<ImpactSelection> selection;
 };
 
 void write_kml(std::ostream& out, const assessment::Assessment& a, const ExportOptions& options = {});
@@ -74,6 +78,6 @@ void write_geojson(std::ostream& out, const assessment::Assessment& a, const Exp
 /// One row per selected impact: run, class, mode, window, failure_time_s (empty: none),
 /// impact_time_s, weight, latitude_deg, longitude_deg, kinetic_energy_J, mass_kg,
 /// casualty_area_m2, counted, downrange_m, crossrange_m, kept (RFC 4180 quoting).
-void write_csv(std::ostream& out, const assessment::Assessment& a, const ImpactPoints& points = {});
+void write_csv(std::ostream& out, const assessment::Assessment& a, const ExportOptions& options = {});
 
 }  // namespace fp::exports

@@ -131,10 +131,14 @@ int time_bin(const TimeRange& range, double t, int bins) {
   return std::clamp(static_cast<int>((t - range.lo) / (range.hi - range.lo) * bins), 0, bins - 1);
 }
 
+ImpactSelection selection_for(const assessment::Assessment& a, const ExportOptions& options) {
+  return options.selection ? *options.selection : select_impacts(a, options.points);
+}
+
 std::vector<Feature> features(const assessment::Assessment& a, const ExportOptions& options) {
   std::vector<Feature> out;
   const TimeRange times = failure_time_range(a);
-  const ImpactSelection selection = select_impacts(a, options.points);
+  const ImpactSelection selection = selection_for(a, options);
   for (std::size_t n = 0; n < selection.impacts.size(); ++n) {
     const std::size_t i = selection.impacts[n];
     const auto& im = a.impacts[i];

@@ -32,6 +32,8 @@ struct Feature {
 
 /// The features of every layer, in layer order.
 std::vector<Feature> features(const assessment::Assessment& a, const ExportOptions& options = {});
+/// options.selection, or select_impacts(a, options.points) when it is unset.
+ImpactSelection selection_for(const assessment::Assessment& a, const ExportOptions& options);
 
 /// The earliest and latest finite failure time of the impacts (s; lo > hi when none).
 struct TimeRange {

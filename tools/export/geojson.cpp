@@ -48,13 +48,15 @@ std::string geometry(const Feature& f) {
 
 }  // namespace
 
-void write_geojson(std::ostream& o, const assessment::Assessment& a, const ExportOptions& options) {
+void write_geojson(std::ostream& o, const assessment::Assessment& a, const ExportOptions& given) {
+  ExportOptions options = given;
+  options.selection = detail::selection_for(a, given);  // once, for the header and the layer
   const std::string population = a.settings.population_kind();
   o << "{\"type\":\"FeatureCollection\",\"name\":" << json_string("footprint") << ",\"campaign\":"
     << json_string(a.campaign_name) << ",\"source_file\":" << json_string(a.source_file)
     << ",\"runs\":" << a.runs << ",\"run_weight\":" << detail::json_number(a.run_weight)
     << ",\"population\":" << json_string(population)
-    << ",\"impacts\":" << json_string(impact_note(select_impacts(a, options.points))) << ",\n\"features\":[\n";
+    << ",\"impacts\":" << json_string(impact_note(*options.selection)) << ",\n\"features\":[\n";
   const std::vector<Feature> fs = detail::features(a, options);
   for (std::size_t k = 0; k < fs.size(); ++k) {
     const Feature& f = fs[k];

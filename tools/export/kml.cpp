@@ -78,13 +78,15 @@ void placemark(std::ostream& o, const Feature& f) {
 
 }  // namespace
 
-void write_kml(std::ostream& o, const assessment::Assessment& a, const ExportOptions& options) {
+void write_kml(std::ostream& o, const assessment::Assessment& a, const ExportOptions& given) {
+  ExportOptions options = given;
+  options.selection = detail::selection_for(a, given);  // once, for the description and the layer
   const std::string population = a.settings.population_kind() == "synthetic" ? "SYNTHETIC" : a.settings.population_kind();
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n<name>"
     << xml_escape("Footprint: " + a.campaign_name) << "</name>\n<description>"
     << xml_escape("Campaign " + a.campaign_name + " (seed " + std::to_string(a.seed) + ", " + std::to_string(a.runs) +
                   " runs, from " + a.source_file + "). Impact icons: shape by class, colour by failure time (dark: early, "
-                  "yellow: late, grey: none); " + impact_note(select_impacts(a, options.points)) +
+                  "yellow: late, grey: none); " + impact_note(*options.selection) +
                   ". Weights per flight (probability_scale / N). Population grid: " + population + ".")
     << "</description>\n";
   for (std::size_t c = 0; c < a.classes.size(); ++c)
